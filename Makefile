@@ -1,0 +1,33 @@
+# reeb-scad: `make demo` and `make test` work on a fresh machine.
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+MODEL ?= models/torus.scad
+AXIS ?= y
+
+.PHONY: demo test lint tools clean
+
+$(BIN)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	touch $@
+
+# Build the environment, then show the Reeb graph of a model of the paper.
+demo: $(BIN)/.installed
+	$(BIN)/reeb-scad $(MODEL) --axis $(AXIS)
+
+# The system tools the tests use: Debian's OpenSCAD (cross-checks) and Graphviz.
+tools:
+	@if ! command -v openscad >/dev/null || ! command -v dot >/dev/null; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq openscad graphviz; \
+	fi
+
+lint: $(BIN)/.installed
+	$(BIN)/ruff check reeb_scad tests
+
+test: $(BIN)/.installed tools lint
+	$(BIN)/python -m pytest -q
+
+clean:
+	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis

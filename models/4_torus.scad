@@ -1,0 +1,8 @@
+// 4_torus: a 4-to-1 join: three independent loops.
+// A model of the seed paper: cubes of side 4; its height axis is y (--axis y).
+translate([0, 0, 0]) cube(4, center=true);
+translate([-3, 3, -3]) cube(4, center=true);
+translate([3, 3, -3]) cube(4, center=true);
+translate([-3, 3, 3]) cube(4, center=true);
+translate([3, 3, 3]) cube(4, center=true);
+translate([0, 6, 0]) cube(4, center=true);

@@ -1,0 +1,5 @@
+import sys
+
+from reeb_scad.cli import main
+
+sys.exit(main())

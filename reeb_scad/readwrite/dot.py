@@ -1,0 +1,52 @@
+"""Graphviz DOT: nodes ranked by height (bottom to top), coloured by kind."""
+
+from __future__ import annotations
+
+import networkx as nx
+
+from reeb_scad.text import number
+
+COLOURS = {
+    "min": "#4c9be8",
+    "max": "#e8604c",
+    "join": "#8fd16f",
+    "split": "#f2c14e",
+    "saddle": "#b07cd8",
+}
+
+
+def _quote(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+def to_dot(graph: nx.MultiDiGraph, name: str = "reeb") -> str:
+    """The graph as a DOT digraph; nodes at one height share a rank."""
+    axis = graph.graph.get("axis", "z")
+    title = f"Reeb graph of {axis} ({graph.graph.get('domain', 'solid')}, {graph.graph.get('method', '')})"
+    lines = [
+        f"digraph {_quote(name)} {{",
+        f"  graph [rankdir=BT, label={_quote(title)}, labelloc=t, fontname=Helvetica];",
+        "  node [shape=circle, style=filled, fontname=Helvetica, fontsize=10];",
+        "  edge [arrowsize=0.6];",
+    ]
+    by_height: dict[float, list[int]] = {}
+    for node, data in graph.nodes(data=True):
+        by_height.setdefault(data["height"], []).append(node)
+        attributes = {
+            "label": f"{data['kind']}\n{axis}={number(data['height'])}",
+            "fillcolor": COLOURS[data["kind"]],
+            "kind": data["kind"],
+            "height": number(data["height"]),
+            "down": str(data["down"]),
+            "up": str(data["up"]),
+            "pos_xyz": ",".join(number(data[c]) for c in "xyz"),
+        }
+        rendered = ", ".join(f"{key}={_quote(value)}" for key, value in attributes.items())
+        lines.append(f"  {node} [{rendered}];")
+    for u, v in graph.edges():
+        lines.append(f"  {u} -> {v};")
+    for nodes in by_height.values():
+        if len(nodes) > 1:
+            lines.append("  { rank=same; " + " ".join(f"{v};" for v in nodes) + " }")
+    lines.append("}")
+    return "\n".join(lines) + "\n"

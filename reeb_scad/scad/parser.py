@@ -1,0 +1,256 @@
+"""OpenSCAD source text to the :mod:`reeb_scad.scad.ast` tree, with Lark (LALR).
+
+The Transformer runs inline with the LALR parser, so no parse tree is built:
+large generated files (10^5 statements) parse in one pass.
+"""
+
+from __future__ import annotations
+
+import threading
+from fractions import Fraction
+from functools import cache
+from importlib import resources
+from pathlib import Path
+
+from lark import Lark, Token, Transformer
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from reeb_scad.errors import ReebScadError, SourcePos
+from reeb_scad.scad import ast
+
+# Decimal exponents beyond this are settled without building huge integers:
+# larger literals overflow a double, smaller ones are zero.
+_MAX_EXPONENT = 10_000
+
+
+def grammar_text() -> str:
+    """The grammar: packaged with the wheel, or read from the source tree."""
+    packaged = resources.files("reeb_scad").joinpath("grammar/openscad.lark")
+    if packaged.is_file():
+        return packaged.read_text(encoding="utf-8")
+    source_tree = Path(__file__).resolve().parents[2] / "grammar" / "openscad.lark"
+    return source_tree.read_text(encoding="utf-8")
+
+
+def parse_number(text: str) -> Fraction | None:
+    """The exact value of an OpenSCAD number literal; ``None`` if it overflows a double."""
+    mantissa, _, exponent_text = text.lower().partition("e")
+    whole, _, decimals = mantissa.partition(".")
+    exponent = int(exponent_text or 0) - len(decimals)
+    digits = int((whole + decimals) or "0")
+    if digits == 0:
+        return Fraction(0)
+    if exponent + len(str(digits)) > 400:
+        return None
+    if exponent < -_MAX_EXPONENT:
+        return Fraction(0)
+    if exponent >= 0:
+        value = Fraction(digits * 10**exponent)
+    else:
+        value = Fraction(digits, 10**-exponent)
+    return value if value <= _DOUBLE_MAX else None
+
+
+_DOUBLE_MAX = Fraction(1.7976931348623157e308)
+
+
+def _unescape(body: str) -> str:
+    out: list[str] = []
+    chars = iter(body)
+    escapes = {"n": "\n", "t": "\t", "r": "\r", '"': '"', "\\": "\\"}
+    for ch in chars:
+        if ch == "\\":
+            nxt = next(chars, "")
+            out.append(escapes.get(nxt, "\\" + nxt))
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+class _Builder(Transformer):
+    """Builds AST nodes as the parser reduces rules (inline Transformer)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.file: str | None = None
+
+    def _pos(self, token: Token) -> SourcePos:
+        return SourcePos(self.file, token.line, token.column)
+
+    def _statements(self, items) -> tuple[ast.Statement, ...]:
+        out = []
+        for item in items:
+            if isinstance(item, Token):
+                if item.type == "USE":
+                    out.append(ast.Unsupported("include/use", self._pos(item)))
+                # LBRACE and other punctuation carry no meaning here.
+            elif item is not None:
+                out.append(item)
+        return tuple(out)
+
+    def start(self, items):
+        return ast.Program(self._statements(items), self.file)
+
+    def empty(self, items):
+        return None
+
+    def block(self, items):
+        return ast.Block(self._statements(items[1:]), self._pos(items[0]))
+
+    def call(self, items):
+        name, arguments, child = items
+        if child is None:
+            children: tuple[ast.Statement, ...] = ()
+        elif isinstance(child, ast.Block):
+            children = child.body
+        else:
+            children = (child,)
+        return ast.Call(str(name), arguments or (), children, self._pos(name))
+
+    def modifier(self, items):
+        return ast.Unsupported(f"the '{items[0]}' modifier", self._pos(items[0]))
+
+    def if_stmt(self, items):
+        return ast.Unsupported("an if statement", self._pos(items[0]))
+
+    def assignment(self, items):
+        return ast.Unsupported(f"an assignment to '{items[0]}'", self._pos(items[0]))
+
+    def module_def(self, items):
+        return ast.Unsupported("a module definition", self._pos(items[0]))
+
+    def function_def(self, items):
+        return ast.Unsupported("a function definition", self._pos(items[0]))
+
+    def arguments(self, items):
+        return tuple(items)
+
+    def positional(self, items):
+        return ast.Argument(None, items[0], items[0].pos)
+
+    def named(self, items):
+        return ast.Argument(str(items[0]), items[1], self._pos(items[0]))
+
+    def parameters(self, items):
+        return None
+
+    def parameter(self, items):
+        return None
+
+    def ternary(self, items):
+        return ast.Unsupported("the '?:' operator", self._pos(items[1]))
+
+    def binary(self, items):
+        return ast.Unsupported(f"the '{items[1]}' operator", self._pos(items[1]))
+
+    def negate(self, items):
+        return ast.Negate(items[1], self._pos(items[0]))
+
+    def plus(self, items):
+        return ast.Plus(items[1], self._pos(items[0]))
+
+    def unsupported_not(self, items):
+        return ast.Unsupported("the '!' operator", self._pos(items[0]))
+
+    def function_call(self, items):
+        return ast.Unsupported("a function call", self._pos(items[1]))
+
+    def index(self, items):
+        return ast.Unsupported("indexing", self._pos(items[1]))
+
+    def member(self, items):
+        return ast.Unsupported("member access", self._pos(items[1]))
+
+    def number(self, items):
+        token = items[0]
+        return ast.Number(parse_number(str(token)), str(token), self._pos(token))
+
+    def string(self, items):
+        return ast.String(_unescape(str(items[0])[1:-1]), self._pos(items[0]))
+
+    def true(self, items):
+        return ast.Bool(True, self._pos(items[0]))
+
+    def false(self, items):
+        return ast.Bool(False, self._pos(items[0]))
+
+    def undef(self, items):
+        return ast.Undef(self._pos(items[0]))
+
+    def variable(self, items):
+        return ast.Unsupported(f"a variable ('{items[0]}')", self._pos(items[0]))
+
+    def vector(self, items):
+        values = tuple(i for i in items[1:] if i is not None and not isinstance(i, Token))
+        return ast.Vector(values, self._pos(items[0]))
+
+    def range(self, items):
+        return ast.Unsupported("a range", self._pos(items[0]))
+
+
+_lock = threading.Lock()
+
+
+@cache
+def _parser() -> tuple[Lark, _Builder]:
+    builder = _Builder()
+    lark = Lark(grammar_text(), parser="lalr", transformer=builder, maybe_placeholders=True)
+    return lark, builder
+
+
+def decode_source(data: bytes, file: str | None = None) -> str:
+    """UTF-8 text of a source file; a bad byte is an error at its position."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        before = data[: exc.start]
+        line = before.count(b"\n") + 1
+        column = len(before) - (before.rfind(b"\n") + 1) + 1
+        raise ReebScadError(
+            f"invalid UTF-8 byte 0x{data[exc.start]:02x}", SourcePos(file, line, column)
+        ) from None
+    return text.removeprefix("\ufeff")
+
+
+def parse_program(text: str, file: str | None = None) -> ast.Program:
+    """Parse OpenSCAD source into a :class:`~reeb_scad.scad.ast.Program`."""
+    lark, builder = _parser()
+    with _lock:
+        builder.file = file
+        try:
+            return lark.parse(text)
+        except UnexpectedInput as exc:
+            raise _syntax_error(exc, text, file) from None
+
+
+_TOKEN_NAMES = {
+    "SEMI": "';'", "LBRACE": "'{'", "RBRACE": "'}'", "LPAR": "'('", "RPAR": "')'",
+    "LSQB": "'['", "RSQB": "']'", "COMMA": "','", "EQUAL": "'='", "COLON": "':'",
+    "NAME": "a name", "NUMBER": "a number", "STRING": "a string",
+}
+
+
+def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> ReebScadError:
+    if isinstance(exc, UnexpectedEOF) or (
+        isinstance(exc, UnexpectedToken) and exc.token.type == "$END"
+    ):
+        lines = text.split("\n")
+        pos = SourcePos(file, len(lines), len(lines[-1]) + 1)
+        return ReebScadError("syntax error: unexpected end of input", pos)
+    pos = SourcePos(file, exc.line, exc.column)
+    if isinstance(exc, UnexpectedCharacters):
+        rest = text[exc.pos_in_stream : exc.pos_in_stream + 2]
+        if rest == "/*":
+            return ReebScadError("syntax error: unterminated /* comment", pos)
+        if rest[:1] == '"':
+            return ReebScadError("syntax error: unterminated string", pos)
+        char = text[exc.pos_in_stream]
+        shown = repr(char) if char.isprintable() else f"character U+{ord(char):04X}"
+        return ReebScadError(f"syntax error: unexpected {shown}", pos)
+    assert isinstance(exc, UnexpectedToken)
+    token = exc.token
+    message = f"syntax error: unexpected '{token}'"
+    expected = sorted(_TOKEN_NAMES.get(t, f"'{t}'") for t in exc.expected if t in _TOKEN_NAMES)
+    if expected and len(expected) <= 4:
+        message += f" (expected {' or '.join(expected)})"
+    return ReebScadError(message, pos)

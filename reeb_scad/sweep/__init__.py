@@ -1,0 +1,1 @@
+"""Reeb graphs computed directly from the boxes, by sweeping the height."""
