@@ -50,7 +50,10 @@ def reeb_graph(
         from reeb_scad.sweep.solid import sweep_solid
 
         result = sweep_solid(model.boxes, axis_index)
-        raw, warnings = result.graph, [_contact_warning(model, c, axis_index) for c in result.weak_contacts]
+        raw, warnings = (
+            result.graph,
+            [_contact_warning(model, c, axis_index) for c in result.weak_contacts],
+        )
     elif method == "naive":
         from reeb_scad.sweep.naive import naive_reeb
 
@@ -60,7 +63,6 @@ def reeb_graph(
     graph = build_graph(raw, axis=AXES[axis_index], domain=domain, method=method)
     graph.graph["warnings"] = [str(w) for w in warnings]
     return graph
-
 
 
 def _axis_index(axis: str | int) -> int:
@@ -74,7 +76,11 @@ def _axis_index(axis: str | int) -> int:
 def _contact_warning(model: Model, contact, axis: int) -> Diagnostic:
     where = "a corner" if contact.dimension == 0 else "an edge"
     other = model.describe_box(contact.second)
-    first = "this cube" if model.sources[contact.first] is not None else model.describe_box(contact.first)
+    first = (
+        "this cube"
+        if model.sources[contact.first] is not None
+        else model.describe_box(contact.first)
+    )
     height = f"{AXES[axis]}={contact.height:g}"
     return Diagnostic(
         f"{first} and {other} touch only at {where}; at {height} they are not connected "

@@ -38,14 +38,20 @@ def build_parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("model", help="the .scad file, or - for standard input")
-    parser.add_argument("--axis", choices=("x", "y", "z"), default="z", help="height axis (default: z)")
     parser.add_argument(
-        "--method", choices=api.METHODS, default="sweep",
+        "--axis", choices=("x", "y", "z"), default="z", help="height axis (default: z)"
+    )
+    parser.add_argument(
+        "--method",
+        choices=api.METHODS,
+        default="sweep",
         help="sweep: the exact sweep (default); naive: the paper's Algorithm 1, "
         "which misses cubes that touch only face to face",
     )
     parser.add_argument(
-        "--domain", choices=api.DOMAINS, default="solid",
+        "--domain",
+        choices=api.DOMAINS,
+        default="solid",
         help="solid: level sets are cross-sections of the solid (default)",
     )
     out = parser.add_argument_group("output (each FILE may be - for standard output)")
@@ -67,7 +73,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         return 130
     except (RecursionError, MemoryError) as exc:
-        print(f"{args.model}: error: the model is too large or too deeply nested ({type(exc).__name__})", file=sys.stderr)
+        print(
+            f"{args.model}: error: the model is too large or too deeply nested "
+            f"({type(exc).__name__})",
+            file=sys.stderr,
+        )
         return 1
 
 

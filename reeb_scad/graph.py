@@ -46,7 +46,10 @@ def remove_regular_nodes(graph: nx.MultiDiGraph) -> None:
     """Splice out every node with exactly one arc below and one above, in place."""
     for node in list(graph.nodes):
         if graph.in_degree(node) == 1 and graph.out_degree(node) == 1:
-            (below, _), (_, above) = next(iter(graph.in_edges(node))), next(iter(graph.out_edges(node)))
+            (below, _), (_, above) = (
+                next(iter(graph.in_edges(node))),
+                next(iter(graph.out_edges(node))),
+            )
             graph.remove_node(node)
             graph.add_edge(below, above)
 
@@ -64,12 +67,16 @@ def build_graph(raw: RawGraph, *, axis: str, domain: str, method: str) -> nx.Mul
         down, up = work.in_degree(old), work.out_degree(old)
         x, y, z = raw.points[old]
         graph.add_node(
-            number[old], height=raw.heights[old], kind=node_kind(down, up),
-            down=down, up=up, x=x, y=y, z=z,
+            number[old],
+            height=raw.heights[old],
+            kind=node_kind(down, up),
+            down=down,
+            up=up,
+            x=x,
+            y=y,
+            z=z,
         )
-    graph.add_edges_from(
-        sorted((number[u], number[v]) for u, v in work.edges())
-    )
+    graph.add_edges_from(sorted((number[u], number[v]) for u, v in work.edges()))
     return graph
 
 

@@ -22,7 +22,8 @@ def _quote(text: str) -> str:
 def to_dot(graph: nx.MultiDiGraph, name: str = "reeb") -> str:
     """The graph as a DOT digraph; nodes at one height share a rank."""
     axis = graph.graph.get("axis", "z")
-    title = f"Reeb graph of {axis} ({graph.graph.get('domain', 'solid')}, {graph.graph.get('method', '')})"
+    domain, method = graph.graph.get("domain", "solid"), graph.graph.get("method", "")
+    title = f"Reeb graph of {axis} ({domain}, {method})"
     lines = [
         f"digraph {_quote(name)} {{",
         f"  graph [rankdir=BT, label={_quote(title)}, labelloc=t, fontname=Helvetica];",

@@ -27,9 +27,13 @@ def write_outputs(outputs: list[tuple[str, bytes]]) -> None:
             if target.is_dir():
                 raise ReebScadError(f"cannot write the output: {path} is a directory", file=path)
             try:
-                fd, temp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent or ".")
+                fd, temp = tempfile.mkstemp(
+                    prefix=f".{target.name}.", suffix=".tmp", dir=target.parent or "."
+                )
             except OSError as exc:
-                raise ReebScadError(f"cannot write the output: {exc.strerror or exc}", file=path) from None
+                raise ReebScadError(
+                    f"cannot write the output: {exc.strerror or exc}", file=path
+                ) from None
             staged.append((path, Path(temp)))
             try:
                 with os.fdopen(fd, "wb") as handle:
@@ -39,12 +43,16 @@ def write_outputs(outputs: list[tuple[str, bytes]]) -> None:
                 else:
                     os.chmod(temp, 0o666 & ~_umask())
             except OSError as exc:
-                raise ReebScadError(f"cannot write the output: {exc.strerror or exc}", file=path) from None
+                raise ReebScadError(
+                    f"cannot write the output: {exc.strerror or exc}", file=path
+                ) from None
         for path, temp in staged:
             try:
                 os.replace(temp, path)
             except OSError as exc:
-                raise ReebScadError(f"cannot write the output: {exc.strerror or exc}", file=path) from None
+                raise ReebScadError(
+                    f"cannot write the output: {exc.strerror or exc}", file=path
+                ) from None
         staged.clear()
     finally:
         for _, temp in staged:

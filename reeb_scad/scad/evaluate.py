@@ -50,7 +50,9 @@ class _Evaluator:
             if isinstance(statement, ast.Block):
                 stack.extend((child, offset) for child in reversed(statement.body))
             elif isinstance(statement, ast.Unsupported):
-                raise ReebScadError(f"{statement.what} is not supported ({SUPPORTED})", statement.pos)
+                raise ReebScadError(
+                    f"{statement.what} is not supported ({SUPPORTED})", statement.pos
+                )
             elif statement.name == "cube":
                 self.cube(statement, offset)
             elif statement.name == "translate":
@@ -61,7 +63,9 @@ class _Evaluator:
                 self.bind(statement, ())
                 stack.extend((child, offset) for child in reversed(statement.children))
             else:
-                raise ReebScadError(f"{statement.name}() is not supported ({SUPPORTED})", statement.pos)
+                raise ReebScadError(
+                    f"{statement.name}() is not supported ({SUPPORTED})", statement.pos
+                )
         return self.model()
 
     # -- arguments -----------------------------------------------------------------
@@ -120,7 +124,9 @@ class _Evaluator:
             return _negate(self._value(expr.operand))
         if isinstance(expr, ast.Plus):
             return self._value(expr.operand)
-        raise ReebScadError(f"{expr.what} is not supported ({SUPPORTED}, with literal arguments)", expr.pos)
+        raise ReebScadError(
+            f"{expr.what} is not supported ({SUPPORTED}, with literal arguments)", expr.pos
+        )
 
     # -- modules ----------------------------------------------------------------------
 
@@ -171,7 +177,9 @@ class _Evaluator:
                         call.pos,
                     )
         if any(s <= 0 for s in size):
-            self.warn(f"cube(size={echo(tuple(size))}) has no volume and adds no geometry", call.pos)
+            self.warn(
+                f"cube(size={echo(tuple(size))}) has no volume and adds no geometry", call.pos
+            )
             return
         centered = bound.get("center") is True
         lower = tuple(o - s / 2 if centered else o for o, s in zip(offset, size))
@@ -190,7 +198,9 @@ class _Evaluator:
             try:
                 flat[row] = [float(c) for c in corners]  # the one rounding
             except OverflowError:
-                raise ReebScadError("cube coordinates overflow a double", self.sources[row]) from None
+                raise ReebScadError(
+                    "cube coordinates overflow a double", self.sources[row]
+                ) from None
         if not np.isfinite(boxes).all():
             row = int(np.nonzero(~np.isfinite(flat).all(axis=1))[0][0])
             raise ReebScadError("cube coordinates overflow a double", self.sources[row])
@@ -198,7 +208,10 @@ class _Evaluator:
         thin = (boxes[:, 1] <= boxes[:, 0]).any(axis=1)
         if thin.any():
             for row in np.nonzero(thin)[0]:
-                self.warn("cube is thinner than float64 resolution here and adds no geometry", sources[row])
+                self.warn(
+                    "cube is thinner than float64 resolution here and adds no geometry",
+                    sources[row],
+                )
             boxes = boxes[~thin]
             sources = [s for s, t in zip(sources, thin) if not t]
             if not len(boxes):

@@ -224,9 +224,19 @@ def parse_program(text: str, file: str | None = None) -> ast.Program:
 
 
 _TOKEN_NAMES = {
-    "SEMI": "';'", "LBRACE": "'{'", "RBRACE": "'}'", "LPAR": "'('", "RPAR": "')'",
-    "LSQB": "'['", "RSQB": "']'", "COMMA": "','", "EQUAL": "'='", "COLON": "':'",
-    "NAME": "a name", "NUMBER": "a number", "STRING": "a string",
+    "SEMI": "';'",
+    "LBRACE": "'{'",
+    "RBRACE": "'}'",
+    "LPAR": "'('",
+    "RPAR": "')'",
+    "LSQB": "'['",
+    "RSQB": "']'",
+    "COMMA": "','",
+    "EQUAL": "'='",
+    "COLON": "':'",
+    "NAME": "a name",
+    "NUMBER": "a number",
+    "STRING": "a string",
 }
 
 

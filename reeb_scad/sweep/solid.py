@@ -77,17 +77,8 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
         # Level components: the touched slab components below, merged with the
         # boxes starting here through their contacts (union-find on keys:
         # label >= 0 for a slab component, -1 - box for a starting box).
-        parent: dict[int, int] = {}
-
-        def find(key: int) -> int:
-            parent.setdefault(key, key)
-            root = key
-            while parent[root] != root:
-                root = parent[root]
-            while parent[key] != root:
-                parent[key], key = root, parent[key]
-            return root
-
+        keys = _UnionFind()
+        find = keys.find
         for box in ends:
             find(int(label[box]))
         for box in starts:
@@ -100,17 +91,17 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
                 else:
                     continue
                 if other_root != own:
-                    parent[other_root] = own
+                    keys.parent[other_root] = own
         groups: dict[int, tuple[list[int], list[int]]] = {}
-        for key in parent:
+        for key in list(keys.parent):
             labels, new_boxes = groups.setdefault(find(key), ([], []))
             (labels if key >= 0 else new_boxes).append(key if key >= 0 else -1 - key)
 
-        def level_key(box: int) -> int:
-            return find(int(label[box])) if active[box] else find(-1 - box)
-
         for first, second, dim in weak.at_level.get(level, ()):
-            if level_key(first) != level_key(second):
+            # A box from the slab below is keyed by its label, a new one by -1 - box.
+            first_key = find(int(label[first])) if active[first] else find(-1 - first)
+            second_key = find(int(label[second])) if active[second] else find(-1 - second)
+            if first_key != second_key:
                 found_weak.append(WeakContact(first, second, dim, float(height)))
 
         active[ends] = False
@@ -149,6 +140,23 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
                     still_open.append((first, second, dim, last_level))
             open_slab_queries = still_open
     return SweepResult(raw, found_weak)
+
+
+class _UnionFind:
+    """Union-find over integer keys, created on first use."""
+
+    def __init__(self) -> None:
+        self.parent: dict[int, int] = {}
+
+    def find(self, key: int) -> int:
+        parent = self.parent
+        parent.setdefault(key, key)
+        root = key
+        while parent[root] != root:
+            root = parent[root]
+        while parent[key] != root:
+            parent[key], key = root, parent[key]
+        return root
 
 
 def _group(level_of_box: np.ndarray, count: int) -> list[np.ndarray]:
@@ -193,7 +201,9 @@ def _weak_queries(pairs, dims, boxes, axis, levels) -> _WeakQueries:
         top = np.minimum(boxes[pairs[:, 0], 1, axis], boxes[pairs[:, 1], 1, axis])
         first_level = np.searchsorted(levels, bottom)
         last_level = np.searchsorted(levels, top)
-        for (a, b), dim, f, t in zip(pairs.tolist(), dims.tolist(), first_level.tolist(), last_level.tolist()):
+        for (a, b), dim, f, t in zip(
+            pairs.tolist(), dims.tolist(), first_level.tolist(), last_level.tolist()
+        ):
             if f == t:
                 at_level.setdefault(f, []).append((a, b, dim))
             else:

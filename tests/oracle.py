@@ -1,0 +1,116 @@
+"""A brute-force Reeb graph of the solid on the compressed-coordinate grid.
+
+Independent of the sweep: every cell of the grid of distinct x, y, z values
+is inside or outside the union.  Slab k (between heights z[k] and z[k+1]) is
+a 2D layer of cells joined across shared edges.  The level set at z[k] is the
+set of 2D cells covered from below or from above; two neighbouring level
+cells are joined when both are covered from the same side (so boxes meeting
+only along an edge stay apart, as the rules require).  A slab component is
+an arc from the level component under it to the one over it; regular nodes
+are then removed by the shared graph model.
+"""
+
+from __future__ import annotations
+
+import networkx as nx
+import numpy as np
+
+from reeb_scad.graph import RawGraph, build_graph
+
+AXES = "xyz"
+
+
+def grid_inside(boxes: np.ndarray, axis: int):
+    """Cell coordinates (u, v, height) and the inside mask, height axis last."""
+    order = [a for a in range(3) if a != axis] + [axis]
+    b = boxes[:, :, order]
+    coords = [np.unique(b[:, :, a]) for a in range(3)]
+    inside = np.zeros([len(c) - 1 for c in coords], bool)
+    for lo, hi in zip(b[:, 0], b[:, 1]):
+        i0, j0, k0 = (int(np.searchsorted(coords[a], lo[a])) for a in range(3))
+        i1, j1, k1 = (int(np.searchsorted(coords[a], hi[a])) for a in range(3))
+        inside[i0:i1, j0:j1, k0:k1] = True
+    return coords, inside, order
+
+
+def _label(present: np.ndarray, join_u: np.ndarray, join_v: np.ndarray) -> np.ndarray:
+    """Component labels of present 2D cells (-1 elsewhere); join_u[i, j] joins (i, j)-(i+1, j)."""
+    nu, nv = present.shape
+    parent = list(range(nu * nv))
+
+    def find(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for i, j in zip(*np.nonzero(join_u)):
+        parent[find(i * nv + j)] = find((i + 1) * nv + j)
+    for i, j in zip(*np.nonzero(join_v)):
+        parent[find(i * nv + j)] = find(i * nv + j + 1)
+    labels = np.full((nu, nv), -1)
+    for i, j in zip(*np.nonzero(present)):
+        labels[i, j] = find(i * nv + j)
+    return labels
+
+
+def oracle_raw(boxes: np.ndarray, axis: int = 2) -> RawGraph:
+    coords, inside, order = grid_inside(boxes, axis)
+    nu, nv, nk = inside.shape
+    empty = np.zeros((nu, nv), bool)
+    raw = RawGraph()
+    level_nodes: list[dict[int, int]] = []
+    level_labels = []
+    for k in range(nk + 1):
+        below = inside[:, :, k - 1] if k > 0 else empty
+        above = inside[:, :, k] if k < nk else empty
+        join_u = (below[:-1] & below[1:]) | (above[:-1] & above[1:])
+        join_v = (below[:, :-1] & below[:, 1:]) | (above[:, :-1] & above[:, 1:])
+        labels = _label(below | above, join_u, join_v)
+        nodes = {}
+        for i, j in zip(*np.nonzero(labels >= 0)):
+            lab = int(labels[i, j])
+            if lab not in nodes:
+                point = [0.0, 0.0, 0.0]
+                point[order[0]] = (coords[0][i] + coords[0][i + 1]) / 2
+                point[order[1]] = (coords[1][j] + coords[1][j + 1]) / 2
+                point[order[2]] = coords[2][k]
+                nodes[lab] = raw.add_node(coords[2][k], tuple(point))
+        level_nodes.append(nodes)
+        level_labels.append(labels)
+    for k in range(nk):
+        layer = inside[:, :, k]
+        labels = _label(layer, layer[:-1] & layer[1:], layer[:, :-1] & layer[:, 1:])
+        seen = set()
+        for i, j in zip(*np.nonzero(labels >= 0)):
+            lab = int(labels[i, j])
+            if lab in seen:
+                continue
+            seen.add(lab)
+            low = level_nodes[k][int(level_labels[k][i, j])]
+            high = level_nodes[k + 1][int(level_labels[k + 1][i, j])]
+            raw.arcs.append((low, high))
+    return raw
+
+
+def oracle_graph(boxes, axis: int = 2) -> nx.MultiDiGraph:
+    boxes = np.asarray(boxes, dtype=np.float64)
+    return build_graph(oracle_raw(boxes, axis), axis=AXES[axis], domain="solid", method="oracle")
+
+
+def same_graph(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph) -> bool:
+    """Isomorphic as directed multigraphs with equal node heights and kinds."""
+    if sorted(d["height"] for _, d in g1.nodes(data=True)) != sorted(
+        d["height"] for _, d in g2.nodes(data=True)
+    ):
+        return False
+    if g1.number_of_edges() != g2.number_of_edges():
+        return False
+    return nx.is_isomorphic(
+        g1, g2, node_match=lambda a, b: a["height"] == b["height"] and a["kind"] == b["kind"]
+    )
+
+
+def signature(graph: nx.MultiDiGraph) -> list[tuple[float, str, int, int]]:
+    """Nodes as sorted (height, kind, down, up): a readable comparison key."""
+    return sorted((d["height"], d["kind"], d["down"], d["up"]) for _, d in graph.nodes(data=True))

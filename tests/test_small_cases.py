@@ -1,0 +1,172 @@
+"""Hand-worked graphs: the small cases of the semantics, and the paper's ten models.
+
+Each expected graph was worked out from the cube coordinates by hand; every
+case is checked against both the sweep and the grid oracle, so the oracle is
+tested too.
+"""
+
+import numpy as np
+import pytest
+from oracle import oracle_graph, signature
+
+import reeb_scad
+from reeb_scad.graph import component_count, loop_count
+
+MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
+
+# model file -> (axis, nodes as (height, kind, down, up), loops, components)
+EXPECTED = {
+    "torus": ("y", [(0, MIN, 0, 1), (4, SPLIT, 1, 2), (5, JOIN, 2, 1), (9, MAX, 1, 0)], 1, 1),
+    "vert_line": ("y", [(-2, MIN, 0, 1), (11, MAX, 1, 0)], 0, 1),
+    "fork_join": (
+        "y",
+        [(-2, MIN, 0, 1)] * 2 + [(1, JOIN, 2, 1), (2, SPLIT, 1, 2)] + [(5, MAX, 1, 0)] * 2,
+        0,
+        1,
+    ),
+    "fork": ("y", [(-2, MIN, 0, 1), (2, SPLIT, 1, 2)] + [(5, MAX, 1, 0)] * 2, 0, 1),
+    "join": ("y", [(-2, MIN, 0, 1)] * 2 + [(1, JOIN, 2, 1), (5, MAX, 1, 0)], 0, 1),
+    "crown": ("y", [(-2, MIN, 0, 1), (2, SPLIT, 1, 4)] + [(5, MAX, 1, 0)] * 4, 0, 1),
+    "4_torus": ("y", [(-2, MIN, 0, 1), (2, SPLIT, 1, 4), (4, JOIN, 4, 1), (8, MAX, 1, 0)], 3, 1),
+    "flat_line": ("y", [(-2, MIN, 0, 1), (2, MAX, 1, 0)], 0, 1),
+    "kissing_torus": (
+        "y",
+        [(-2, MIN, 0, 1), (2, SPLIT, 1, 2), (6, JOIN, 2, 1), (10, MAX, 1, 0)],
+        1,
+        1,
+    ),
+    "lattice": (
+        "y",
+        [(-2, MIN, 0, 1)] * 3
+        + [(1, JOIN, 3, 1), (2, SPLIT, 1, 2), (4, JOIN, 2, 1), (5, SPLIT, 1, 3)]
+        + [(8, MAX, 1, 0)] * 3,
+        1,
+        1,
+    ),
+    "stacked": ("z", [(0, MIN, 0, 1), (2, MAX, 1, 0)], 0, 1),
+    "frame_upright": (
+        "z",
+        [(0, MIN, 0, 1), (1, SPLIT, 1, 2), (2, JOIN, 2, 1), (3, MAX, 1, 0)],
+        1,
+        1,
+    ),
+    "frame_flat": ("z", [(0, MIN, 0, 1), (1, MAX, 1, 0)], 0, 1),
+    "stair_ring": (
+        "z",
+        [(0, MIN, 0, 1)] * 2 + [(1, SADDLE, 2, 2)] + [(2, MAX, 1, 0)] * 2,
+        0,
+        1,
+    ),
+    "edge_contact": ("z", [(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+}
+
+
+def _check(graph, nodes, loops, components):
+    assert signature(graph) == sorted((float(h), k, d, u) for h, k, d, u in nodes)
+    assert loop_count(graph) == loops
+    assert component_count(graph) == components
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_model_files(name, models_dir):
+    axis, nodes, loops, components = EXPECTED[name]
+    model = reeb_scad.load(models_dir / f"{name}.scad")
+    _check(reeb_scad.reeb_graph(model, axis=axis), nodes, loops, components)
+    _check(oracle_graph(model.boxes, "xyz".index(axis)), nodes, loops, components)
+
+
+def test_every_model_file_has_an_expected_graph(models_dir):
+    assert {p.stem for p in models_dir.glob("*.scad")} == set(EXPECTED)
+
+
+def box(lo, hi):
+    return [lo, hi]
+
+
+CASES = {
+    "one cube": ([box([0, 0, 0], [1, 1, 1])], [(0, MIN, 0, 1), (1, MAX, 1, 0)], 0, 1),
+    "side by side sharing a face": (
+        [box([0, 0, 0], [1, 1, 1]), box([1, 0, 0], [2, 1, 1])],
+        [(0, MIN, 0, 1), (1, MAX, 1, 0)],
+        0,
+        1,
+    ),
+    "sharing only a corner": (
+        [box([0, 0, 0], [1, 1, 1]), box([1, 1, 1], [2, 2, 2])],
+        [(0, MIN, 0, 1), (1, MAX, 1, 0), (1, MIN, 0, 1), (2, MAX, 1, 0)],
+        0,
+        2,
+    ),
+    "resting on an edge only": (
+        [box([0, 0, 0], [1, 1, 1]), box([1, 0, 1], [2, 1, 2])],
+        [(0, MIN, 0, 1), (1, MAX, 1, 0), (1, MIN, 0, 1), (2, MAX, 1, 0)],
+        0,
+        2,
+    ),
+    "table: four legs under one top": (
+        [box([x, y, 0], [x + 1, y + 1, 2]) for x in (0, 3) for y in (0, 3)]
+        + [box([0, 0, 2], [4, 4, 3])],
+        [(0, MIN, 0, 1)] * 4 + [(2, JOIN, 4, 1), (3, MAX, 1, 0)],
+        0,
+        1,
+    ),
+    "offset stack: touching through the plane only": (
+        [box([0, 0, 0], [2, 2, 1]), box([1, 1, 1], [3, 3, 2])],
+        [(0, MIN, 0, 1), (2, MAX, 1, 0)],
+        0,
+        1,
+    ),
+    "two towers bridged at the top: one loop": (
+        [box([0, 0, 0], [1, 1, 2]), box([2, 0, 0], [3, 1, 2]), box([0, 0, 2], [3, 1, 3])],
+        [(0, MIN, 0, 1), (0, MIN, 0, 1), (2, JOIN, 2, 1), (3, MAX, 1, 0)],
+        0,
+        1,
+    ),
+    "a duplicate cube changes nothing": (
+        [box([0, 0, 0], [1, 1, 1])] * 3,
+        [(0, MIN, 0, 1), (1, MAX, 1, 0)],
+        0,
+        1,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_small_cases(name):
+    boxes, nodes, loops, components = CASES[name]
+    _check(reeb_scad.reeb_graph(np.array(boxes, float)), nodes, loops, components)
+    _check(oracle_graph(np.array(boxes, float)), nodes, loops, components)
+
+
+def test_edge_contact_warns_with_both_positions(models_dir):
+    graph = reeb_scad.reeb_graph(reeb_scad.load(models_dir / "edge_contact.scad"))
+    (warning,) = graph.graph["warnings"]
+    assert warning.startswith(f"{models_dir / 'edge_contact.scad'}:2:1: warning: ")
+    assert f"{models_dir / 'edge_contact.scad'}:3:22" in warning
+    assert "edge" in warning
+
+
+def test_corner_contact_warns():
+    graph = reeb_scad.reeb_graph(np.array(CASES["sharing only a corner"][0], float))
+    (warning,) = graph.graph["warnings"]
+    assert "box 0 and box 1 touch only at a corner" in warning
+
+
+def test_bridged_edge_contact_does_not_warn():
+    # Two cubes meet along an edge, but a third joins them at every height there.
+    boxes = [box([0, 0, 0], [1, 1, 1]), box([1, 1, 0], [2, 2, 1]), box([0, 1, 0], [2, 2, 1])]
+    graph = reeb_scad.reeb_graph(np.array(boxes, float))
+    assert graph.graph["warnings"] == []
+    assert component_count(graph) == 1
+
+
+def test_edge_contact_apart_in_part_of_its_range_warns():
+    # The vertical edge at x=y=1 spans z 0..2; a bridge joins the cubes only in z 1..2.
+    boxes = [
+        box([0, 0, 0], [1, 1, 2]),
+        box([1, 1, 0], [2, 2, 2]),
+        box([0, 1, 1], [2, 2, 2]),
+    ]
+    graph = reeb_scad.reeb_graph(np.array(boxes, float))
+    (warning,) = graph.graph["warnings"]
+    assert "z=0.5" in warning
