@@ -248,12 +248,13 @@ def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> ReebScad
         pos = SourcePos(file, len(lines), len(lines[-1]) + 1)
         return ReebScadError("syntax error: unexpected end of input", pos)
     pos = SourcePos(file, exc.line, exc.column)
+    offset = exc.pos_in_stream if isinstance(exc, UnexpectedCharacters) else exc.token.start_pos
+    rest = text[offset : offset + 2]
+    if rest == "/*":
+        return ReebScadError("syntax error: unterminated /* comment", pos)
+    if rest[:1] == '"':
+        return ReebScadError("syntax error: unterminated string", pos)
     if isinstance(exc, UnexpectedCharacters):
-        rest = text[exc.pos_in_stream : exc.pos_in_stream + 2]
-        if rest == "/*":
-            return ReebScadError("syntax error: unterminated /* comment", pos)
-        if rest[:1] == '"':
-            return ReebScadError("syntax error: unterminated string", pos)
         char = text[exc.pos_in_stream]
         shown = repr(char) if char.isprintable() else f"character U+{ord(char):04X}"
         return ReebScadError(f"syntax error: unexpected {shown}", pos)

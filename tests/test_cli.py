@@ -1,0 +1,218 @@
+"""The reeb-scad command: exit codes, messages, stdout and stderr, atomic outputs."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from reeb_scad.cli import main
+
+TORUS = (
+    "translate([0,2,0]) cube(4, center=true);\ntranslate([-3,4,0]) cube(4, center=true);\n"
+    "translate([3,5,0]) cube(4, center=true);\ntranslate([0,7,0]) cube(4, center=true);\n"
+)
+
+
+@pytest.fixture
+def torus(tmp_path):
+    path = tmp_path / "torus.scad"
+    path.write_text(TORUS)
+    return path
+
+
+def run(*args, stdin=None):
+    return subprocess.run(
+        [sys.executable, "-m", "reeb_scad", *map(str, args)],
+        capture_output=True,
+        text=True,
+        input=stdin,
+        timeout=120,
+    )
+
+
+def test_summary_on_stdout(torus):
+    done = run(torus, "--axis", "y")
+    assert done.returncode == 0 and done.stderr == ""
+    lines = done.stdout.splitlines()
+    assert lines[0] == f"{torus}: 4 boxes; Reeb graph of y (solid, method sweep)"
+    assert lines[2].split() == ["0", "min", "0", "0", "1", "(0,", "0,", "0)"]
+    assert lines[3].split()[:5] == ["1", "split", "4", "1", "2"]
+    assert lines[-1] == "4 nodes (1 min, 1 max, 1 join, 1 split), 4 arcs, 1 loop, 1 component"
+
+
+def test_help_shows_examples():
+    done = run("--help")
+    assert done.returncode == 0
+    assert "examples:" in done.stdout and "reeb-scad model.scad --dot out.dot" in done.stdout
+
+
+def test_usage_errors_exit_2(torus):
+    assert run().returncode == 2
+    assert run(torus, "--axis", "w").returncode == 2
+    assert run(torus, "--method", "magic").returncode == 2
+
+
+def test_json_to_stdout(torus):
+    done = run(torus, "--axis", "y", "--json", "-")
+    assert done.returncode == 0
+    data = json.loads(done.stdout)
+    assert data["directed"] is True and data["multigraph"] is True
+    assert [n["kind"] for n in data["nodes"]] == ["min", "split", "join", "max"]
+    assert data["nodes"][0] | {} == data["nodes"][0] and {
+        "id",
+        "height",
+        "kind",
+        "down",
+        "up",
+        "x",
+        "y",
+        "z",
+    } <= set(data["nodes"][0])
+    assert [(e["source"], e["target"]) for e in data["edges"]] == [(0, 1), (1, 2), (1, 2), (2, 3)]
+
+
+def test_several_outputs_at_once(torus, tmp_path):
+    dot, js, gml = tmp_path / "g.dot", tmp_path / "g.json", tmp_path / "g.graphml"
+    done = run(torus, "--axis", "y", "--dot", dot, "--json", js, "--graphml", gml)
+    assert done.returncode == 0 and done.stdout == ""
+    assert dot.read_text().startswith('digraph "reeb"')
+    assert json.loads(js.read_text())["nodes"][3]["kind"] == "max"
+    assert b"<graphml" in gml.read_bytes()
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporaries left
+
+
+@pytest.mark.parametrize(
+    "source, message",
+    [
+        (
+            "cube();\nsphere(2);\n",
+            ":2:1: error: sphere() is not supported (supported: cube, translate, union)",
+        ),
+        ("cube(1,);", ":1:8: error: syntax error: unexpected ')'"),
+        ("", ": error: the model has no geometry"),
+        ("cube(1e400);", ":1:6: error: number 1e400 is out of range"),
+        ("{" * 20000 + "cube();" + "}" * 20000, None),
+        (
+            "cube(" + "[" * 5000 + "1" + "]" * 5000 + ");",
+            ":1:6: error: expression nested too deeply",
+        ),
+    ],
+)
+def test_bad_models_exit_1_without_traceback(tmp_path, source, message):
+    path = tmp_path / "m.scad"
+    path.write_text(source)
+    done = run(path)
+    if message is None:  # deep nesting of blocks is fine
+        assert done.returncode == 0, done.stderr
+        return
+    assert done.returncode == 1
+    assert done.stdout == ""
+    assert done.stderr == f"{path}{message}" + done.stderr[len(f"{path}{message}") :]
+    assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+
+
+def test_binary_junk_is_a_clean_error(tmp_path):
+    path = tmp_path / "junk.scad"
+    path.write_bytes(bytes(range(256)) * 4)
+    done = run(path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert done.stderr == f"{path}:2:118: error: invalid UTF-8 byte 0x80\n"
+
+
+def test_missing_file(tmp_path):
+    done = run(tmp_path / "nope.scad")
+    assert done.returncode == 1
+    assert (
+        done.stderr
+        == f"{tmp_path / 'nope.scad'}: error: cannot read the file: No such file or directory\n"
+    )
+
+
+def test_model_from_stdin():
+    done = run("-", "--json", "-", stdin="cube(1); translate([0,0,1]) cube(1);")
+    assert done.returncode == 0
+    assert len(json.loads(done.stdout)["nodes"]) == 2
+
+
+def test_errors_leave_existing_outputs_untouched(tmp_path):
+    out = tmp_path / "out.json"
+    out.write_text("precious")
+    bad = tmp_path / "bad.scad"
+    bad.write_text("cube(); sphere();")
+    assert run(bad, "--json", out).returncode == 1
+    assert out.read_text() == "precious"
+    new = tmp_path / "new.dot"
+    assert run(bad, "--dot", new).returncode == 1 and not new.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.scad", "out.json"]
+
+
+def test_unwritable_output_is_a_clean_error(torus, tmp_path):
+    done = run(torus, "--json", tmp_path / "no" / "such" / "dir" / "g.json")
+    assert done.returncode == 1 and "cannot write the output" in done.stderr
+    assert "Traceback" not in done.stderr
+    done = run(torus, "--json", tmp_path)
+    assert done.returncode == 1 and "is a directory" in done.stderr
+
+
+def test_failed_second_output_writes_neither(torus, tmp_path):
+    good = tmp_path / "good.json"
+    done = run(torus, "--json", good, "--dot", tmp_path / "missing" / "g.dot")
+    assert done.returncode == 1 and not good.exists()
+
+
+def test_output_under_a_file_is_a_clean_error(torus, tmp_path):
+    done = run(torus, "--dot", torus / "g.dot")  # the parent is a file: even root cannot
+    assert done.returncode == 1 and done.stderr.startswith(
+        f"{torus / 'g.dot'}: error: cannot write"
+    )
+    assert "Traceback" not in done.stderr
+
+
+def test_overwrite_keeps_file_mode(torus, tmp_path):
+    out = tmp_path / "g.json"
+    out.write_text("old")
+    out.chmod(0o640)
+    assert run(torus, "--json", out).returncode == 0
+    assert out.stat().st_mode & 0o777 == 0o640 and out.read_text().startswith("{")
+
+
+def test_warnings_go_to_stderr_and_strict_makes_them_errors(tmp_path):
+    path = tmp_path / "w.scad"
+    path.write_text(
+        'cube();\ntranslate([1, 1, 0]) cube();\ntranslate([5, 5, 0]) cube([2, "a", 3]);\n'
+    )
+    done = run(path)
+    assert done.returncode == 0
+    assert f'{path}:3:22: warning: cube(size=[2, "a", 3])' in done.stderr
+    assert (
+        f"{path}:1:1: warning: this cube and the cube at {path}:2:22 touch only at an edge"
+        in done.stderr
+    )
+    assert done.stdout.endswith("6 nodes (3 min, 3 max), 3 arcs, 0 loops, 3 components\n")
+    out = tmp_path / "g.json"
+    done = run(path, "--strict", "--json", out)
+    assert done.returncode == 1 and not out.exists()
+    assert f"{path}:3:22: error: cube(size=" in done.stderr and "[--strict]" in done.stderr
+
+
+def test_naive_method_from_the_command_line(tmp_path):
+    path = tmp_path / "stacked.scad"
+    path.write_text("cube(1); translate([0, 0, 1]) cube(1);")
+    assert "2 components" in run(path, "--method", "naive").stdout
+    assert "1 component" in run(path).stdout
+
+
+@pytest.mark.skipif(shutil.which("dot") is None and not os.environ.get("CI"), reason="no Graphviz")
+def test_dot_renders_with_graphviz(torus):
+    done = run(torus, "--axis", "y", "--dot", "-")
+    svg = subprocess.run(["dot", "-Tsvg"], input=done.stdout, capture_output=True, text=True)
+    assert svg.returncode == 0, svg.stderr
+    assert svg.stdout.count('class="node"') == 4 and svg.stdout.count('class="edge"') == 4
+
+
+def test_main_returns_status(torus, capsys):
+    assert main([str(torus), "--axis", "y"]) == 0
+    assert "1 loop" in capsys.readouterr().out

@@ -1,0 +1,166 @@
+"""Evaluation to boxes: OpenSCAD 2021.01's semantics, exact arithmetic, and errors.
+
+The fallback table was measured with the OpenSCAD 2021.01 binary; the same
+cases are cross-checked against that binary in test_openscad_evaluation.
+"""
+
+import numpy as np
+import pytest
+
+import reeb_scad
+from reeb_scad import ReebScadError
+
+
+def boxes(text):
+    return reeb_scad.parse(text, "m.scad").boxes.tolist()
+
+
+def warnings(text):
+    return [str(w) for w in reeb_scad.parse(text, "m.scad").warnings]
+
+
+UNIT = [[0, 0, 0], [1, 1, 1]]
+
+# source -> boxes OpenSCAD 2021.01 makes of it, and whether it warns
+FALLBACKS = {
+    "cube();": ([UNIT], False),
+    "cube(2);": ([[[0, 0, 0], [2, 2, 2]]], False),
+    "cube([1, 2, 3]);": ([[[0, 0, 0], [1, 2, 3]]], False),
+    "cube(size=[1, 2, 3], center=true);": ([[[-0.5, -1, -1.5], [0.5, 1, 1.5]]], False),
+    "cube(2, true);": ([[[-1, -1, -1], [1, 1, 1]]], False),
+    "cube(center=1);": ([UNIT], False),
+    'cube(center="true");': ([UNIT], False),
+    "cube(size=undef);": ([UNIT], False),
+    'cube([2, "a", 3]);': ([[[0, 0, 0], [2, 1, 1]]], True),
+    "cube([1, 2, true]);": ([[[0, 0, 0], [1, 2, 1]]], True),
+    "cube([undef, 2, 3]);": ([UNIT], True),
+    "cube([2, 3]);": ([UNIT], True),
+    "cube([1, 2, 3, 4]);": ([UNIT], True),
+    'cube("x");': ([UNIT], True),
+    "cube(true);": ([UNIT], True),
+    "cube([1, [2], 3]);": ([UNIT], True),
+    "cube(-[1, 2, 3]); cube(1);": ([UNIT], True),
+    "cube(+[1, 2, 3]);": ([[[0, 0, 0], [1, 2, 3]]], False),
+    "cube(-(-2));": ([[[0, 0, 0], [2, 2, 2]]], False),
+    "cube(foo=1);": ([UNIT], True),
+    "cube(1, true, 3);": ([[[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]]], True),
+    "cube(size=2, 3);": ([[[0, 0, 0], [3, 3, 3]]], False),
+    "cube(2, size=3);": ([[[0, 0, 0], [3, 3, 3]]], True),
+    "cube(size=[1,2,3], center=true, center=false);": ([[[0, 0, 0], [1, 2, 3]]], True),
+    "cube(1) cube(2);": ([UNIT], True),
+    "translate([1, 2]) cube();": ([[[1, 2, 0], [2, 3, 1]]], False),
+    "translate(v=[1, 2, 3]) cube();": ([[[1, 2, 3], [2, 3, 4]]], False),
+    'translate(["a", 1]) cube();': ([UNIT], True),
+    "translate([1, true]) cube();": ([UNIT], True),
+    "translate([1, 2, 3, 4]) cube();": ([UNIT], True),
+    "translate(5) cube();": ([UNIT], True),
+    'translate([1, "a", 2]) cube();': ([UNIT], True),
+    "translate() cube();": ([UNIT], True),
+    "translate(x=1) cube();": ([UNIT], True),
+    "translate([1, 2], 5) cube();": ([[[1, 2, 0], [2, 3, 1]]], True),
+    "translate([1, 2, 3], v=[4, 5, 6]) cube();": ([[[4, 5, 6], [5, 6, 7]]], True),
+    "union(1) cube();": ([UNIT], False),
+    "translate([1, 2]) translate([0.5, 0, 1]) cube(center=true);": (
+        [[[1, 1.5, 0.5], [2, 2.5, 1.5]]],
+        False,
+    ),
+    "cube(0); cube(1);": ([UNIT], True),
+    "cube([1, -1, 1]); cube(1);": ([UNIT], True),
+}
+
+
+@pytest.mark.parametrize("source", sorted(FALLBACKS))
+def test_openscad_semantics(source):
+    expected, warns = FALLBACKS[source]
+    assert boxes(source) == expected
+    assert bool(warnings(source)) == warns
+
+
+def test_warnings_name_position_and_fallback():
+    (warning,) = warnings('\n  cube([2, "a", 3]);')
+    assert warning == (
+        'm.scad:2:3: warning: cube(size=[2, "a", 3]): unable to convert size to a number or a '
+        "vec3 of numbers; using size [2, 1, 1] (as OpenSCAD)"
+    )
+    (warning,) = warnings("translate(5) cube();")
+    assert warning.startswith("m.scad:1:1: warning: translate(5): unable to convert")
+
+
+def test_exact_arithmetic_touches():
+    # 0.1 + 0.2 == 0.3 exactly, because the sum is taken before rounding.
+    model = reeb_scad.parse("translate([0.1, 0, 0]) cube(0.2); translate([0.3, 0, 0]) cube(1);")
+    assert model.boxes[0, 1, 0] == model.boxes[1, 0, 0] == 0.3
+    graph = reeb_scad.reeb_graph(model, axis="x")
+    assert graph.number_of_nodes() == 2  # one arc: the cubes share a face at x = 0.3
+
+
+def test_exact_arithmetic_through_nested_translations():
+    source = "translate([0.1, 0, 0]) translate([0.2, 0, 0]) translate([-0.3, 0, 0]) cube(0.7);"
+    assert reeb_scad.parse(source).boxes[0, 0, 0] == 0.0
+    centred = reeb_scad.parse("translate([0.15, 0, 0]) cube(0.1, center=true);").boxes
+    assert centred[0, 0, 0] == 0.1 and centred[0, 1, 0] == 0.2
+
+
+def test_rounding_happens_once():
+    # Summing floats would give 0.30000000000000004 here.
+    model = reeb_scad.parse("translate([0.1, 0, 0]) translate([0.2, 0, 0]) cube(1);")
+    assert model.boxes[0, 0, 0] == 0.3
+
+
+def test_sources_follow_boxes():
+    model = reeb_scad.parse("cube();\n translate([2,0,0]) { cube(); cube(0); cube(3); }", "m.scad")
+    assert [(p.line, p.column) for p in model.sources] == [(1, 1), (2, 23), (2, 40)]
+    assert model.boxes.dtype == np.float64 and model.boxes.shape == (3, 2, 3)
+
+
+@pytest.mark.parametrize(
+    "source, message",
+    [
+        (
+            "sphere(1);",
+            "m.scad:1:1: error: sphere() is not supported (supported: cube, translate, union)",
+        ),
+        ("cube();\n\n\nrotate([0,0,45]) cube();", "m.scad:4:1: error: rotate() is not supported"),
+        ("difference() { cube(); }", "m.scad:1:1: error: difference() is not supported"),
+        (
+            "translate([1,0,0]) { cube(); sphere(); }",
+            "m.scad:1:30: error: sphere() is not supported",
+        ),
+        ("x = 3; cube(x);", "m.scad:1:1: error: an assignment to 'x' is not supported"),
+        ("cube(a);", "m.scad:1:6: error: a variable ('a') is not supported"),
+        ("cube(1 + 2);", "m.scad:1:8: error: the '+' operator is not supported"),
+        ("for (i = [0:3]) cube();", "m.scad:1:1: error: for() is not supported"),
+        ("module m() cube();", "m.scad:1:1: error: a module definition is not supported"),
+        ("cube(1e400);", "m.scad:1:6: error: number 1e400 is out of range (larger than a double)"),
+        (
+            "translate([1e308, 0, 0]) translate([1e308, 0, 0]) cube();",
+            "m.scad:1:51: error: cube coordinates overflow a double",
+        ),
+        ("", "m.scad: error: the model has no geometry"),
+        ("// nothing\n;", "m.scad: error: the model has no geometry"),
+        ("union();", "m.scad: error: the model has no geometry"),
+        ("cube(0);", "m.scad: error: the model has no geometry"),
+        (
+            "cube(" + "-(" * 3000 + "1" + ")" * 3000 + ");",
+            "m.scad:1:6: error: expression nested too deeply",
+        ),
+    ],
+)
+def test_errors(source, message):
+    with pytest.raises(ReebScadError) as caught:
+        reeb_scad.parse(source, "m.scad")
+    assert str(caught.value).startswith(message)
+
+
+def test_thousands_of_nested_blocks_evaluate():
+    depth = 5000
+    model = reeb_scad.parse("translate([1, 0, 0]) {" * depth + "cube();" + "}" * depth)
+    assert model.boxes[0, 0, 0] == depth
+
+
+def test_load_reads_files(tmp_path):
+    path = tmp_path / "a.scad"
+    path.write_text("cube(2);")
+    assert reeb_scad.load(path).file == str(path)
+    with pytest.raises(ReebScadError, match="cannot read the file"):
+        reeb_scad.load(tmp_path / "missing.scad")

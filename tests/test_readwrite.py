@@ -1,0 +1,46 @@
+"""Writers: DOT, JSON (node-link) and GraphML render the graph faithfully."""
+
+import io
+
+import networkx as nx
+import pytest
+
+import reeb_scad
+from reeb_scad.readwrite import to_dot, to_graphml, to_json
+from reeb_scad.readwrite.json import from_json
+
+
+@pytest.fixture
+def graph(models_dir):
+    return reeb_scad.reeb_graph(reeb_scad.load(models_dir / "4_torus.scad"), axis="y")
+
+
+def _same(a, b):
+    assert list(a.nodes(data=True)) == list(b.nodes(data=True))
+    assert sorted(a.edges()) == sorted(b.edges())
+
+
+def test_json_round_trip(graph):
+    back = from_json(to_json(graph))
+    assert back.is_directed() and back.is_multigraph()
+    _same(graph, back)
+    assert back.number_of_edges(1, 2) == 4  # parallel arcs survive
+
+
+def test_graphml_round_trip(graph):
+    back = nx.read_graphml(io.BytesIO(to_graphml(graph)), node_type=int, force_multigraph=True)
+    assert back.is_directed() and back.is_multigraph()
+    _same(graph, back)
+
+
+def test_dot_lists_every_node_and_arc(graph):
+    text = to_dot(graph)
+    assert text.count(" -> ") == graph.number_of_edges() == 6
+    for node, data in graph.nodes(data=True):
+        assert f'  {node} [label="{data["kind"]}\\ny=' in text
+    assert "rankdir=BT" in text
+
+
+def test_dot_groups_nodes_of_one_height(models_dir):
+    g = reeb_scad.reeb_graph(reeb_scad.load(models_dir / "crown.scad"), axis="y")
+    assert "{ rank=same; 2; 3; 4; 5; }" in to_dot(g)
