@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -211,6 +212,9 @@ def test_dot_renders_with_graphviz(torus):
     svg = subprocess.run(["dot", "-Tsvg"], input=done.stdout, capture_output=True, text=True)
     assert svg.returncode == 0, svg.stderr
     assert svg.stdout.count('class="node"') == 4 and svg.stdout.count('class="edge"') == 4
+    # Every node is drawn the same size, whatever its height in the model.
+    sizes = set(re.findall(r'<ellipse [^>]*rx="([0-9.]+)"', svg.stdout))
+    assert len(sizes) == 1
 
 
 def test_main_returns_status(torus, capsys):

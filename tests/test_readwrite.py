@@ -44,3 +44,9 @@ def test_dot_lists_every_node_and_arc(graph):
 def test_dot_groups_nodes_of_one_height(models_dir):
     g = reeb_scad.reeb_graph(reeb_scad.load(models_dir / "crown.scad"), axis="y")
     assert "{ rank=same; 2; 3; 4; 5; }" in to_dot(g)
+
+
+def test_dot_attributes_do_not_collide_with_graphviz(graph):
+    text = to_dot(graph)
+    assert " height=" not in text and " width=" not in text and " pos=" not in text
+    assert 'reeb_height="8"' in text and 'reeb_kind="max"' in text

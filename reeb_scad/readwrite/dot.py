@@ -27,7 +27,8 @@ def to_dot(graph: nx.MultiDiGraph, name: str = "reeb") -> str:
     lines = [
         f"digraph {_quote(name)} {{",
         f"  graph [rankdir=BT, label={_quote(title)}, labelloc=t, fontname=Helvetica];",
-        "  node [shape=circle, style=filled, fontname=Helvetica, fontsize=10];",
+        "  node [shape=circle, fixedsize=true, width=0.75, style=filled,"
+        " fontname=Helvetica, fontsize=10];",
         "  edge [arrowsize=0.6];",
     ]
     by_height: dict[float, list[int]] = {}
@@ -36,8 +37,9 @@ def to_dot(graph: nx.MultiDiGraph, name: str = "reeb") -> str:
         attributes = {
             "label": f"{data['kind']}\n{axis}={number(data['height'])}",
             "fillcolor": COLOURS[data["kind"]],
-            "kind": data["kind"],
-            "height": number(data["height"]),
+            # Not "height": Graphviz would read it as the node's size in inches.
+            "reeb_kind": data["kind"],
+            "reeb_height": number(data["height"]),
             "down": str(data["down"]),
             "up": str(data["up"]),
             "pos_xyz": ",".join(number(data[c]) for c in "xyz"),
