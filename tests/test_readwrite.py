@@ -1,6 +1,7 @@
 """Writers: DOT, JSON (node-link) and GraphML render the graph faithfully."""
 
 import io
+import re
 
 import networkx as nx
 import pytest
@@ -48,5 +49,10 @@ def test_dot_groups_nodes_of_one_height(models_dir):
 
 def test_dot_attributes_do_not_collide_with_graphviz(graph):
     text = to_dot(graph)
-    assert " height=" not in text and " width=" not in text and " pos=" not in text
+    node_lines = [
+        line for line in text.splitlines() if line.lstrip()[:1].isdigit() and "->" not in line
+    ]
+    assert len(node_lines) == graph.number_of_nodes()
+    for line in node_lines:
+        assert not re.search(r"[\[ ,](height|width|pos)=", line), line
     assert 'reeb_height="8"' in text and 'reeb_kind="max"' in text
