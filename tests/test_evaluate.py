@@ -4,8 +4,12 @@ The fallback table was measured with the OpenSCAD 2021.01 binary; the same
 cases are cross-checked against that binary in test_openscad_evaluation.
 """
 
+from fractions import Fraction
+
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from strategies import exact_boxes, to_array, to_scad
 
 import reeb_scad
 from reeb_scad import ReebScadError
@@ -164,3 +168,10 @@ def test_load_reads_files(tmp_path):
     assert reeb_scad.load(path).file == str(path)
     with pytest.raises(ReebScadError, match="cannot read the file"):
         reeb_scad.load(tmp_path / "missing.scad")
+
+
+@settings(max_examples=200)
+@given(exact=exact_boxes(step=Fraction(1, 1000), max_boxes=6))
+def test_decimal_sources_evaluate_exactly(exact):
+    """Every spelling in to_scad (corner, centre, split translations) rounds once, exactly."""
+    assert np.array_equal(reeb_scad.parse(to_scad(exact)).boxes, to_array(exact))
