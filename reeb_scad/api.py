@@ -12,8 +12,10 @@ from reeb_scad.graph import build_graph
 from reeb_scad.model import AXES, Model, as_boxes
 from reeb_scad.scad import decode_source, evaluate, parse_program
 
-METHODS = ("sweep", "naive")
-DOMAINS = ("solid",)
+METHODS = ("sweep", "naive", "mesh")
+DOMAINS = ("solid", "surface")
+# The domain each method computes when none is asked for.
+DEFAULT_DOMAIN = {"sweep": "solid", "naive": "solid", "mesh": "surface"}
 
 
 def parse(text: str, filename: str | None = None) -> Model:
@@ -32,7 +34,12 @@ def load(path: str | Path) -> Model:
 
 
 def reeb_graph(
-    model: Model | np.ndarray, axis: str | int = "z", domain: str = "solid", method: str = "sweep"
+    model: Model | np.ndarray,
+    axis: str | int = "z",
+    domain: str | None = None,
+    method: str = "sweep",
+    *,
+    raw: bool = False,
 ) -> nx.MultiDiGraph:
     """The Reeb graph of the height ``axis`` on a model or an (n, 2, 3) array of boxes.
 
@@ -40,12 +47,31 @@ def reeb_graph(
     ``up`` and a representative point ``x, y, z``; arcs point upward.
     ``graph.graph["warnings"]`` lists contacts through an edge or corner only,
     where they leave two boxes apart.
+
+    ``domain`` is ``"solid"`` (level sets are cross-sections) or ``"surface"``
+    (level sets are boundary curves); ``method="mesh"`` meshes the union with
+    manifold3d and runs ascending paths, so it computes the surface graph.
+    ``raw=True`` (mesh only) keeps the tie-broken graph with its extra saddle
+    pairs at tied heights instead of merging them.
     """
     if not isinstance(model, Model):
         model = Model(as_boxes(model))
     axis_index = _axis_index(axis)
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, not {method!r}")
+    domain = DEFAULT_DOMAIN[method] if domain is None else domain
     if domain not in DOMAINS:
         raise ValueError(f"domain must be one of {DOMAINS}, not {domain!r}")
+    if (method, domain) not in SUPPORTED:
+        raise ValueError(f"method {method!r} computes the {DEFAULT_DOMAIN[method]} domain only")
+    if raw and method != "mesh":
+        raise ValueError("raw=True applies to method='mesh' only")
+    if method == "mesh":
+        from reeb_scad.mesh.meshing import mesh_boxes
+
+        graph = mesh_reeb_graph(mesh_boxes(model.boxes).mesh, axis_index, raw=raw)
+        graph.graph["warnings"] = []
+        return graph
     if method == "sweep":
         from reeb_scad.sweep.solid import sweep_solid
 
@@ -58,11 +84,33 @@ def reeb_graph(
         from reeb_scad.sweep.naive import naive_reeb
 
         raw, warnings = naive_reeb(model.boxes, axis_index), []
-    else:
-        raise ValueError(f"method must be one of {METHODS}, not {method!r}")
     graph = build_graph(raw, axis=AXES[axis_index], domain=domain, method=method)
     graph.graph["warnings"] = [str(w) for w in warnings]
     return graph
+
+
+SUPPORTED = {("sweep", "solid"), ("naive", "solid"), ("mesh", "surface")}
+
+
+def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.MultiDiGraph:
+    """The surface Reeb graph of a closed triangle mesh, by ascending paths.
+
+    ``mesh`` is a :class:`~reeb_scad.mesh.surface.TriangleMesh`.  By default
+    nodes joined by arcs at one height are merged (the exact graph with ties);
+    ``raw=True`` keeps the tie-broken Morse graph.
+    """
+    from reeb_scad.graph import contract_flat_arcs
+    from reeb_scad.mesh.ascending import ascending_paths
+
+    axis_index = _axis_index(axis)
+    result, _ = ascending_paths(mesh, mesh.vertices[:, axis_index])
+    if raw:
+        return build_graph(
+            result, axis=AXES[axis_index], domain="surface", method="mesh-raw", keep_regular=True
+        )
+    return build_graph(
+        contract_flat_arcs(result), axis=AXES[axis_index], domain="surface", method="mesh"
+    )
 
 
 def _axis_index(axis: str | int) -> int:

@@ -8,6 +8,7 @@ from collections.abc import Sequence
 
 from reeb_scad import api
 from reeb_scad.errors import ReebScadError
+from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.readwrite import to_dot, to_graphml, to_json, write_outputs
 from reeb_scad.text import summary
 
@@ -19,12 +20,20 @@ examples:
   reeb-scad models/torus.scad --axis y     height along y, as in the paper
   reeb-scad model.scad --json g.json --graphml g.graphml
   reeb-scad model.scad --method naive      the paper's Algorithm 1, for comparison
+  reeb-scad model.scad --method mesh       mesh with manifold3d, then ascending paths
+  reeb-scad models/lattice.scad --axis y --method mesh --raw
+                                           the tie-broken mesh graph (extra saddles)
+  reeb-scad model.scad --compare           every method side by side, and which agree
+  reeb-scad model.off                      a mesh file (.off .stl .obj .ply): mesh method
   cat model.scad | reeb-scad -             read the model from standard input
 
 The model is a union of cubes: cube, translate and union (and blocks) of
-OpenSCAD, with literal arguments.  The graph is that of the solid: boxes are
-connected through a shared face or volume, never through an edge or corner
-alone.  Exit status: 0 done, 1 bad input or output, 2 bad usage.
+OpenSCAD, with literal arguments.  Boxes are connected through a shared face
+or volume, never through an edge or corner alone.  The solid graph follows
+the cross-sections; the surface graph follows their boundary curves, which
+is what mesh methods compute (the two differ where a cross-section has a
+hole).  Exit status: 0 done, 1 bad input or output (or, with --compare,
+methods that disagree for no known reason), 2 bad usage.
 """
 
 MAX_WARNINGS = 20
@@ -37,22 +46,35 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("model", help="the .scad file, or - for standard input")
+    parser.add_argument(
+        "model", help="the .scad file, a mesh file (.off .stl .obj .ply), or - for standard input"
+    )
     parser.add_argument(
         "--axis", choices=("x", "y", "z"), default="z", help="height axis (default: z)"
     )
     parser.add_argument(
         "--method",
         choices=api.METHODS,
-        default="sweep",
-        help="sweep: the exact sweep (default); naive: the paper's Algorithm 1, "
-        "which misses cubes that touch only face to face",
+        help="sweep: the exact sweep (default for .scad); naive: the paper's Algorithm 1, "
+        "which misses cubes that touch only face to face; mesh: mesh the union with "
+        "manifold3d and run ascending paths (default for mesh files; implies --domain surface)",
     )
     parser.add_argument(
         "--domain",
         choices=api.DOMAINS,
-        default="solid",
-        help="solid: level sets are cross-sections of the solid (default)",
+        help="solid: level sets are cross-sections of the solid (default for sweep and "
+        "naive); surface: level sets are the boundary curves (the mesh method's)",
+    )
+    parser.add_argument(
+        "--raw",
+        action="store_true",
+        help="with --method mesh: the tie-broken graph as ascending paths finds it, "
+        "with extra saddle pairs at tied heights (the paper's 'Tri Mesh Result')",
+    )
+    parser.add_argument(
+        "--compare",
+        action="store_true",
+        help="run every method that applies, print a table and say which agree",
     )
     out = parser.add_argument_group("output (each FILE may be - for standard output)")
     out.add_argument("--dot", metavar="FILE", help="Graphviz DOT")
@@ -64,7 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    _check_usage(parser, args)
     try:
         return _run(args)
     except ReebScadError as exc:
@@ -81,7 +105,33 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
 
 
+def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    mesh_input = is_mesh_file(args.model)
+    if args.method is None:
+        args.method = "mesh" if mesh_input else "sweep"
+    if args.domain is None:
+        args.domain = api.DEFAULT_DOMAIN[args.method]
+    if mesh_input and args.method != "mesh":
+        parser.error(f"{args.model} is a mesh: only --method mesh applies to it")
+    if (args.method, args.domain) not in api.SUPPORTED:
+        parser.error(
+            f"--method {args.method} computes the {api.DEFAULT_DOMAIN[args.method]} graph, "
+            f"not --domain {args.domain}"
+        )
+    if args.raw and args.method != "mesh":
+        parser.error("--raw applies to --method mesh only")
+    if args.compare and (args.dot or args.json or args.graphml or mesh_input or args.raw):
+        parser.error("--compare prints a table: it takes a .scad model and no outputs")
+
+
 def _run(args: argparse.Namespace) -> int:
+    if is_mesh_file(args.model):
+        from reeb_scad.mesh.files import load_mesh
+
+        mesh = load_mesh(args.model)
+        graph = api.mesh_reeb_graph(mesh, args.axis, raw=args.raw)
+        size = f"{len(mesh.triangles)} triangles"
+        return _write(args, graph, size)
     if args.model == "-":
         from reeb_scad.scad import decode_source
 
@@ -90,9 +140,22 @@ def _run(args: argparse.Namespace) -> int:
         model = api.load(args.model)
     if not _report(model.warnings, args.strict):
         return 1
-    graph = api.reeb_graph(model, axis=args.axis, domain=args.domain, method=args.method)
+    if args.compare:
+        from reeb_scad.compare import compare, format_comparison
+
+        result = compare(model, args.axis)
+        title = f"{args.model}: {len(model)} boxes; Reeb graphs of {args.axis}"
+        sys.stdout.write(format_comparison(result, title))
+        return 0 if result.ok else 1
+    graph = api.reeb_graph(
+        model, axis=args.axis, domain=args.domain, method=args.method, raw=args.raw
+    )
     if not _report(graph.graph["warnings"], args.strict):
         return 1
+    return _write(args, graph, f"{len(model)} boxes")
+
+
+def _write(args: argparse.Namespace, graph, size: str) -> int:
     outputs = []
     if args.dot:
         outputs.append((args.dot, to_dot(graph).encode()))
@@ -103,10 +166,8 @@ def _run(args: argparse.Namespace) -> int:
     if outputs:
         write_outputs(outputs)
     else:
-        title = (
-            f"{args.model}: {len(model)} boxes; Reeb graph of {args.axis} "
-            f"({args.domain}, method {args.method})"
-        )
+        method = args.method + (" --raw" if args.raw else "")
+        title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, method {method})"
         sys.stdout.write(summary(graph, title))
     return 0
 

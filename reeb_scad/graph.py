@@ -54,12 +54,19 @@ def remove_regular_nodes(graph: nx.MultiDiGraph) -> None:
             graph.add_edge(below, above)
 
 
-def build_graph(raw: RawGraph, *, axis: str, domain: str, method: str) -> nx.MultiDiGraph:
-    """The user-facing graph of a :class:`RawGraph` (see the module docstring)."""
+def build_graph(
+    raw: RawGraph, *, axis: str, domain: str, method: str, keep_regular: bool = False
+) -> nx.MultiDiGraph:
+    """The user-facing graph of a :class:`RawGraph` (see the module docstring).
+
+    ``keep_regular`` leaves nodes with one arc below and one above in place,
+    for showing a method's own output as it is.
+    """
     work = nx.MultiDiGraph()
     work.add_nodes_from(range(len(raw.heights)))
     work.add_edges_from(raw.arcs)
-    remove_regular_nodes(work)
+    if not keep_regular:
+        remove_regular_nodes(work)
     order = sorted(work.nodes, key=lambda v: (raw.heights[v], raw.points[v]))
     number = {old: new for new, old in enumerate(order)}
     graph = nx.MultiDiGraph(axis=axis, domain=domain, method=method)
@@ -89,3 +96,66 @@ def component_count(graph: nx.MultiGraph | nx.MultiDiGraph) -> int:
     if graph.is_directed():
         return nx.number_weakly_connected_components(graph)
     return nx.number_connected_components(graph)
+
+
+def contract_flat_arcs(raw: RawGraph) -> RawGraph:
+    """Merge nodes joined by an arc that lies at one height; drop the loops this closes.
+
+    Tie-breaking turns a flat critical area into several critical points at
+    one height, joined by flat arcs.  Points connected through such arcs are
+    one critical area, hence one node, and a loop lying inside one level set
+    collapses.  Regular nodes are removed later by :func:`build_graph`.
+    """
+    parent = list(range(len(raw.heights)))
+
+    def find(v: int) -> int:
+        while parent[v] != v:
+            parent[v] = parent[parent[v]]
+            v = parent[v]
+        return v
+
+    for u, v in raw.arcs:
+        if raw.heights[u] == raw.heights[v]:
+            ru, rv = find(u), find(v)
+            if ru != rv:
+                parent[max(ru, rv)] = min(ru, rv)
+    merged = RawGraph()
+    new_id: dict[int, int] = {}
+    for v in range(len(raw.heights)):
+        root = find(v)
+        if root not in new_id:
+            new_id[root] = merged.add_node(raw.heights[root], raw.points[root])
+    for u, v in raw.arcs:
+        a, b = new_id[find(u)], new_id[find(v)]
+        if a != b:
+            merged.arcs.append((a, b))
+    return merged
+
+
+def signature(graph: nx.MultiDiGraph) -> list[tuple[float, str, int, int]]:
+    """Nodes as sorted (height, kind, down, up)."""
+    return sorted((d["height"], d["kind"], d["down"], d["up"]) for _, d in graph.nodes(data=True))
+
+
+def equivalent(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, exact_up_to: int = 300) -> bool:
+    """Same Reeb graph: isomorphic with equal node heights and kinds.
+
+    Exact (VF2) up to ``exact_up_to`` nodes; beyond that, equal node
+    signatures, arc counts and Weisfeiler-Lehman hashes (VF2 is too slow there).
+    """
+    if signature(g1) != signature(g2) or g1.number_of_edges() != g2.number_of_edges():
+        return False
+    if g1.number_of_nodes() <= exact_up_to:
+        return nx.is_isomorphic(
+            g1, g2, node_match=lambda a, b: (a["height"], a["kind"]) == (b["height"], b["kind"])
+        )
+    return _wl_hash(g1) == _wl_hash(g2)
+
+
+def _wl_hash(graph: nx.MultiDiGraph) -> str:
+    simple = nx.DiGraph()
+    for node, data in graph.nodes(data=True):
+        simple.add_node(node, label=f"{data['height']!r}/{data['kind']}")
+    for u, v in set(graph.edges()):
+        simple.add_edge(u, v, label=str(graph.number_of_edges(u, v)))
+    return nx.weisfeiler_lehman_graph_hash(simple, node_attr="label", edge_attr="label")

@@ -220,3 +220,52 @@ def test_dot_renders_with_graphviz(torus):
 def test_main_returns_status(torus, capsys):
     assert main([str(torus), "--axis", "y"]) == 0
     assert "1 loop" in capsys.readouterr().out
+
+
+def test_mesh_method_and_raw(tmp_path, models_dir):
+    lattice = models_dir / "lattice.scad"
+    done = run(lattice, "--axis", "y", "--method", "mesh", "--raw")
+    assert done.returncode == 0, done.stderr
+    assert "(surface, method mesh --raw)" in done.stdout.splitlines()[0]
+    joins_at_1 = [ln.split() for ln in done.stdout.splitlines()[2:-1] if ln.split()[2] == "1"]
+    assert [row[1:5] for row in joins_at_1] == [["join", "1", "2", "1"]] * 2
+    done = run(lattice, "--axis", "y", "--method", "mesh")
+    assert any(ln.split()[1:5] == ["join", "1", "3", "1"] for ln in done.stdout.splitlines()[2:-1])
+
+
+def test_mesh_file_input(tmp_path):
+    off = tmp_path / "cube.off"
+    off.write_text(
+        "OFF\n8 12 0\n0 0 0\n0 0 1\n0 1 0\n0 1 1\n1 0 0\n1 0 1\n1 1 0\n1 1 1\n"
+        "3 0 1 3\n3 0 3 2\n3 4 6 7\n3 4 7 5\n3 0 4 5\n3 0 5 1\n"
+        "3 2 3 7\n3 2 7 6\n3 0 2 6\n3 0 6 4\n3 1 5 7\n3 1 7 3\n"
+    )
+    done = run(off, "--json", "-")
+    assert done.returncode == 0, done.stderr
+    data = json.loads(done.stdout)
+    assert [n["kind"] for n in data["nodes"]] == ["min", "max"]
+    assert data["graph"]["domain"] == "surface"
+    assert run(off, "--method", "sweep").returncode == 2
+
+
+def test_bad_mesh_files(tmp_path):
+    open_mesh = tmp_path / "open.off"
+    open_mesh.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    done = run(open_mesh)
+    assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert done.stderr.startswith(
+        f"{open_mesh}: error: the mesh is not a closed 2-manifold: "
+        "an open boundary, the edge between vertices 0 and 1 at"
+    )
+    junk = tmp_path / "junk.stl"
+    junk.write_bytes(b"\x00\x01 not a mesh")
+    done = run(junk)
+    assert done.returncode == 1 and done.stderr.startswith(f"{junk}: error: ")
+    assert "Traceback" not in done.stderr
+    assert run(tmp_path / "missing.off").returncode == 1
+
+
+def test_usage_errors_for_mesh_options(torus):
+    assert run(torus, "--raw").returncode == 2
+    assert run(torus, "--method", "mesh", "--domain", "solid").returncode == 2
+    assert run(torus, "--compare", "--json", "-").returncode == 2

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from reeb_scad.connectivity import UnionFind
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
 
@@ -77,7 +78,7 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
         # Level components: the touched slab components below, merged with the
         # boxes starting here through their contacts (union-find on keys:
         # label >= 0 for a slab component, -1 - box for a starting box).
-        keys = _UnionFind()
+        keys = UnionFind()
         find = keys.find
         for box in ends:
             find(int(label[box]))
@@ -140,23 +141,6 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
                     still_open.append((first, second, dim, last_level))
             open_slab_queries = still_open
     return SweepResult(raw, found_weak)
-
-
-class _UnionFind:
-    """Union-find over integer keys, created on first use."""
-
-    def __init__(self) -> None:
-        self.parent: dict[int, int] = {}
-
-    def find(self, key: int) -> int:
-        parent = self.parent
-        parent.setdefault(key, key)
-        root = key
-        while parent[root] != root:
-            root = parent[root]
-        while parent[key] != root:
-            parent[key], key = root, parent[key]
-        return root
 
 
 def _group(level_of_box: np.ndarray, count: int) -> list[np.ndarray]:

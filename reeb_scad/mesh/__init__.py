@@ -1,0 +1,1 @@
+"""The mesh route: boxes to a triangle mesh (manifold3d), and Reeb graphs of meshes."""

@@ -1,0 +1,100 @@
+"""--compare: every method side by side, agreements, and the explained differences."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import MODELS
+
+import reeb_scad
+from reeb_scad.compare import compare, format_comparison
+from reeb_scad.model import Model
+
+PAPER = [
+    "torus",
+    "vert_line",
+    "fork_join",
+    "fork",
+    "join",
+    "crown",
+    "4_torus",
+    "flat_line",
+    "kissing_torus",
+    "lattice",
+]
+
+
+@pytest.mark.parametrize("name", PAPER)
+def test_paper_models_agree_or_are_explained(name):
+    result = compare(reeb_scad.load(MODELS / f"{name}.scad"), "y")
+    assert result.ok
+    verdicts = {(v.first, v.second): v for v in result.verdicts}
+    assert verdicts["sweep", "mesh"].agree  # no paper model has a cross-section with a hole
+    assert verdicts["sweep", "naive"].agree == (name != "kissing_torus")
+
+
+def test_kissing_torus_names_the_face_to_face_contact():
+    result = compare(reeb_scad.load(MODELS / "kissing_torus.scad"), "y")
+    (naive,) = [v for v in result.verdicts if v.second == "naive"]
+    assert not naive.agree and "meet face to face at y=2" in naive.reason
+
+
+def test_flat_frame_names_the_slab_with_a_hole():
+    result = compare(reeb_scad.load(MODELS / "frame_flat.scad"), "z")
+    (mesh,) = [v for v in result.verdicts if v.second == "mesh"]
+    assert not mesh.agree
+    assert "the cross-section at 0 < z < 1 has a hole (around x=1.5, y=1.5)" in mesh.reason
+    text = format_comparison(result)
+    assert "sweep != mesh: expected, solid vs surface" in text
+
+
+def test_thin_contacts_explain_a_mesh_difference():
+    three = np.array(
+        [[[4, 0, 1], [5, 1, 2]], [[4, 1, 0], [6, 2, 1]], [[5, 0, 0], [6, 1, 1]]], float
+    )
+    result = compare(Model(three), "x")
+    (mesh,) = [v for v in result.verdicts if v.second == "mesh"]
+    assert not mesh.agree and "touch only at an edge or corner" in mesh.reason and result.ok
+
+
+def test_table_lists_every_method():
+    text = format_comparison(compare(reeb_scad.load(MODELS / "lattice.scad"), "y"), "lattice")
+    lines = text.splitlines()
+    assert lines[0] == "lattice"
+    assert lines[1].split() == [
+        "method",
+        "domain",
+        "nodes",
+        "min",
+        "max",
+        "join",
+        "split",
+        "saddle",
+        "arcs",
+        "loops",
+        "parts",
+        "time",
+    ]
+    assert lines[2].split()[:10] == ["sweep", "solid", "10", "3", "3", "2", "2", "0", "10", "1"]
+    assert lines[5].split()[:3] == ["mesh", "--raw", "surface"]
+    assert "sweep = naive: agree" in text and "sweep = mesh: agree" in text
+
+
+def test_compare_from_the_command_line():
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "reeb_scad",
+            str(MODELS / "kissing_torus.scad"),
+            "--axis",
+            "y",
+            "--compare",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "sweep != naive: expected" in done.stdout
