@@ -24,7 +24,7 @@ tools:
 	fi
 
 lint: $(BIN)/.installed
-	$(BIN)/ruff check reeb_scad tests
+	$(BIN)/ruff check reeb_scad tests bench
 
 test: $(BIN)/.installed tools lint
 	$(BIN)/python -m pytest -q

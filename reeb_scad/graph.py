@@ -9,6 +9,7 @@ above) removed, parallel arcs kept, nodes numbered in height order and given
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import networkx as nx
@@ -158,4 +159,6 @@ def _wl_hash(graph: nx.MultiDiGraph) -> str:
         simple.add_node(node, label=f"{data['height']!r}/{data['kind']}")
     for u, v in set(graph.edges()):
         simple.add_edge(u, v, label=str(graph.number_of_edges(u, v)))
-    return nx.weisfeiler_lehman_graph_hash(simple, node_attr="label", edge_attr="label")
+    with warnings.catch_warnings():  # a note that hashes changed across versions: both are ours
+        warnings.simplefilter("ignore", UserWarning)
+        return nx.weisfeiler_lehman_graph_hash(simple, node_attr="label", edge_attr="label")

@@ -71,3 +71,16 @@ def test_doctest_in_package_docstring():
     import doctest
 
     assert doctest.testmod(reeb_scad).failed == 0
+
+
+def test_equivalent_compares_large_graphs_by_hash():
+    from reeb_scad.graph import equivalent
+
+    rows = np.array([[[3 * i, 0, 0], [3 * i + 1, 1, 1 + (i % 3)]] for i in range(200)], float)
+    a = reeb_scad.reeb_graph(rows)
+    b = reeb_scad.reeb_graph(rows[::-1])
+    assert a.number_of_nodes() == 400
+    assert equivalent(a, b)
+    taller = rows.copy()
+    taller[0, 1, 2] += 5
+    assert not equivalent(a, reeb_scad.reeb_graph(taller))
