@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools clean
+.PHONY: demo test lint tools figures clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,6 +28,10 @@ lint: $(BIN)/.installed
 
 test: $(BIN)/.installed tools lint
 	$(BIN)/python -m pytest -q
+
+# The seed paper's Figures 1, 8 and 9, from the models in models/ (PNG and SVG).
+figures: $(BIN)/.installed
+	MPLBACKEND=Agg $(BIN)/python -m reeb_scad.draw.figures --models models --out figures
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis

@@ -24,6 +24,9 @@ examples:
   reeb-scad models/lattice.scad --axis y --method mesh --raw
                                            the tie-broken mesh graph (extra saddles)
   reeb-scad model.scad --compare           every method side by side, and which agree
+  reeb-scad model.scad --png model.png     the model beside its Reeb graph
+  reeb-scad models/torus.scad --axis y --trace
+                                           the sweep step by step (the paper's Figure 8)
   reeb-scad model.off                      a mesh file (.off .stl .obj .ply): mesh method
   cat model.scad | reeb-scad -             read the model from standard input
 
@@ -80,6 +83,13 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument("--dot", metavar="FILE", help="Graphviz DOT")
     out.add_argument("--json", metavar="FILE", help="JSON, networkx node-link data")
     out.add_argument("--graphml", metavar="FILE", help="GraphML")
+    out.add_argument("--png", metavar="FILE", help="a picture: the model beside its Reeb graph")
+    out.add_argument("--svg", metavar="FILE", help="the same picture as SVG")
+    parser.add_argument(
+        "--trace",
+        action="store_true",
+        help="print the sweep's steps: height, components below and above, event, graph change",
+    )
     parser.add_argument("--strict", action="store_true", help="treat warnings as errors")
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     return parser
@@ -120,8 +130,11 @@ def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> N
         )
     if args.raw and args.method != "mesh":
         parser.error("--raw applies to --method mesh only")
-    if args.compare and (args.dot or args.json or args.graphml or mesh_input or args.raw):
+    outputs = args.dot or args.json or args.graphml or args.png or args.svg
+    if args.compare and (outputs or mesh_input or args.raw or args.trace):
         parser.error("--compare prints a table: it takes a .scad model and no outputs")
+    if args.trace and (args.method != "sweep" or args.domain != "solid"):
+        parser.error("--trace follows the solid sweep (--method sweep)")
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -131,7 +144,7 @@ def _run(args: argparse.Namespace) -> int:
         mesh = load_mesh(args.model)
         graph = api.mesh_reeb_graph(mesh, args.axis, raw=args.raw)
         size = f"{len(mesh.triangles)} triangles"
-        return _write(args, graph, size)
+        return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
     if args.model == "-":
         from reeb_scad.scad import decode_source
 
@@ -152,10 +165,24 @@ def _run(args: argparse.Namespace) -> int:
     )
     if not _report(graph.graph["warnings"], args.strict):
         return 1
-    return _write(args, graph, f"{len(model)} boxes")
+    if args.trace:
+        from reeb_scad.trace import format_trace, trace_steps
+
+        axis = "xyz".index(args.axis)
+        sys.stdout.write(format_trace(trace_steps(model, axis), axis, f"{args.model}: sweep"))
+    return _write(args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model))
 
 
-def _write(args: argparse.Namespace, graph, size: str) -> int:
+def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
+    from reeb_scad.draw import figures
+
+    axis = "xyz".index(args.axis)
+    if model is not None:
+        return figures.model_and_graph(model, graph, axis, args.model).figure
+    return figures.mesh_and_graph(mesh, graph, axis, args.model).figure
+
+
+def _write(args: argparse.Namespace, graph, size: str, picture) -> int:
     outputs = []
     if args.dot:
         outputs.append((args.dot, to_dot(graph).encode()))
@@ -163,9 +190,16 @@ def _write(args: argparse.Namespace, graph, size: str) -> int:
         outputs.append((args.json, to_json(graph).encode()))
     if args.graphml:
         outputs.append((args.graphml, to_graphml(graph)))
+    if args.png or args.svg:
+        from reeb_scad.draw.figures import render
+
+        figure = picture()
+        for path, fmt in ((args.png, "png"), (args.svg, "svg")):
+            if path:
+                outputs.append((path, render(figure, fmt)))
     if outputs:
         write_outputs(outputs)
-    else:
+    elif not args.trace:
         method = args.method + (" --raw" if args.raw else "")
         title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, method {method})"
         sys.stdout.write(summary(graph, title))

@@ -36,13 +36,34 @@ class WeakContact:
 
 
 @dataclass
+class Step:
+    """What the sweep saw at one critical height (the rows of the paper's Figure 8)."""
+
+    height: float
+    below: int  # components of the cross-section just below
+    above: int  # and just above
+    starts: list[int]  # boxes whose bottom is here
+    ends: list[int]  # boxes whose top is here
+    nodes: list[tuple[int, int]]  # (arcs below, arcs above) of each node made here
+    labels_below: dict[int, int] | None = None  # box -> component, when asked for
+    labels_above: dict[int, int] | None = None
+
+
+@dataclass
 class SweepResult:
     graph: RawGraph
     weak_contacts: list[WeakContact] = field(default_factory=list)
+    steps: list[Step] = field(default_factory=list)
 
 
-def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
-    """Sweep ``boxes`` (shape (n, 2, 3)) along ``axis``; see the module docstring."""
+def sweep_solid(
+    boxes: np.ndarray, axis: int = 2, *, trace: bool = False, trace_labels: bool = False
+) -> SweepResult:
+    """Sweep ``boxes`` (shape (n, 2, 3)) along ``axis``; see the module docstring.
+
+    ``trace`` records a :class:`Step` per critical height; ``trace_labels``
+    adds each box's component below and above (for drawings of small models).
+    """
     n = len(boxes)
     pairs, dims = touching_pairs(boxes)
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
@@ -70,10 +91,16 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
         p[axis] = height
         return tuple(p)
 
+    steps: list[Step] = []
     for level, height in enumerate(levels):
         starts = starts_by_level[level]
         ends = ends_by_level[level]
         starting[starts] = True
+        if trace:
+            step = Step(float(height), len(members), 0, starts.tolist(), ends.tolist(), [])
+            if trace_labels:
+                step.labels_below = {b: int(label[b]) for b in np.nonzero(active)[0].tolist()}
+            steps.append(step)
 
         # Level components: the touched slab components below, merged with the
         # boxes starting here through their contacts (union-find on keys:
@@ -122,6 +149,8 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
                 critical = [b for lab in labels for b in members[lab] if b in ended] + new_boxes
                 node = raw.add_node(height, point(min(critical), height))
                 raw.arcs.extend((arc_from[lab], node) for lab in labels)
+                if trace:
+                    step.nodes.append((len(labels), len(above)))
             for lab in labels:
                 del members[lab], arc_from[lab]
             for component in above:
@@ -129,6 +158,11 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
                 members[next_label] = component
                 arc_from[next_label] = node
                 next_label += 1
+
+        if trace:
+            step.above = len(members)
+            if trace_labels:
+                step.labels_above = {b: int(label[b]) for b in np.nonzero(active)[0].tolist()}
 
         open_slab_queries.extend(weak.slab_start.get(level, ()))
         if open_slab_queries and level + 1 < len(levels):
@@ -140,7 +174,7 @@ def sweep_solid(boxes: np.ndarray, axis: int = 2) -> SweepResult:
                 elif last_level > level + 1:
                     still_open.append((first, second, dim, last_level))
             open_slab_queries = still_open
-    return SweepResult(raw, found_weak)
+    return SweepResult(raw, found_weak, steps)
 
 
 def _group(level_of_box: np.ndarray, count: int) -> list[np.ndarray]:

@@ -1,0 +1,143 @@
+"""A Reeb graph drawn with its height as the vertical axis.
+
+Each node sits at its true height; the horizontal order comes from Graphviz's
+``dot`` layout when it is installed (a readable order for graphs of hundreds
+of nodes), else from the nodes' representative points.  Arcs are curves and
+parallel arcs bow apart, so loops are visible.  Nodes are coloured by kind,
+with a legend.  Every node and arc artist has a ``gid`` (``NAME-node-N``,
+``NAME-arc-U-V-K``), which SVG output keeps as element ids.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from dataclasses import dataclass
+
+import networkx as nx
+
+from reeb_scad.graph import KINDS
+from reeb_scad.readwrite.dot import COLOURS, to_dot
+
+DOT_LIMIT = 3000  # larger graphs are laid out from their points (dot gets slow)
+
+
+@dataclass
+class DrawnGraph:
+    nodes: int
+    arcs: int
+
+
+def horizontal_order(graph: nx.MultiDiGraph) -> dict[int, float]:
+    """An x coordinate per node: Graphviz dot's, or the representative point's."""
+    if shutil.which("dot") and 0 < graph.number_of_nodes() <= DOT_LIMIT:
+        try:
+            done = subprocess.run(
+                ["dot", "-Tplain"],
+                input=to_dot(graph),
+                capture_output=True,
+                text=True,
+                timeout=60,
+                check=True,
+            )
+            x = {}
+            for line in done.stdout.splitlines():
+                fields = line.split()
+                if fields and fields[0] == "node":
+                    x[int(fields[1])] = float(fields[2])
+            if len(x) == graph.number_of_nodes():
+                return x
+        except (subprocess.SubprocessError, ValueError, OSError):
+            pass
+    axis = graph.graph.get("axis", "z")
+    first = "xyz".replace(axis, "")[0]
+    return {v: float(d[first]) for v, d in graph.nodes(data=True)}
+
+
+def draw_reeb_graph(
+    graph: nx.MultiDiGraph,
+    ax,
+    *,
+    title: str | None = None,
+    highlight_nodes=(),
+    highlight_arcs=(),
+    faded_nodes=(),
+    faded_arcs=(),
+    legend: bool = True,
+    node_size: float | None = None,
+    name: str = "reeb",
+) -> DrawnGraph:
+    """Draw ``graph`` on a matplotlib axes; returns what was drawn.
+
+    Artists get gids ``{name}-node-N`` and ``{name}-arc-U-V-K``: give each
+    graph of one figure its own ``name`` so that SVG ids stay unique.
+    """
+    from matplotlib.patches import FancyArrowPatch
+    from matplotlib.path import Path
+
+    x = horizontal_order(graph)
+    xs = sorted(set(x.values()))
+    spread = (xs[-1] - xs[0]) if len(xs) > 1 else 1.0
+    heights = [d["height"] for _, d in graph.nodes(data=True)]
+    h_span = (max(heights) - min(heights)) or 1.0
+    highlight_nodes, faded_nodes = set(highlight_nodes), set(faded_nodes)
+    highlight_arcs, faded_arcs = set(highlight_arcs), set(faded_arcs)
+    n = graph.number_of_nodes()
+    size = node_size or max(12.0, min(120.0, 2400.0 / max(n, 1)))
+
+    # Parallel arcs bow apart by a fixed amount of the drawing's width, so a
+    # loop between two close heights is as visible as one between far ones.
+    bow = 0.2 * max(spread, 2.0)
+    arcs = 0
+    for u, v in sorted(set(graph.edges())):
+        count = graph.number_of_edges(u, v)
+        (x0, y0), (x1, y1) = (x[u], graph.nodes[u]["height"]), (x[v], graph.nodes[v]["height"])
+        for k in range(count):
+            offset = (k - (count - 1) / 2) * bow
+            control = ((x0 + x1) / 2 + 2 * offset, (y0 + y1) / 2)
+            faded = (u, v, k) in faded_arcs
+            strong = (u, v, k) in highlight_arcs
+            arrow = FancyArrowPatch(
+                path=Path([(x0, y0), control, (x1, y1)], [Path.MOVETO, Path.CURVE3, Path.CURVE3]),
+                arrowstyle="-|>",
+                mutation_scale=8,
+                color="#bbbbbb" if faded else ("#d62728" if strong else "#444444"),
+                linewidth=2.4 if strong else 1.0,
+                linestyle="--" if faded else "-",
+                zorder=1,
+                gid=f"{name}-arc-{u}-{v}-{k}",
+            )
+            ax.add_patch(arrow)
+            arcs += 1
+    for node, data in graph.nodes(data=True):
+        faded = node in faded_nodes
+        ax.scatter(
+            [x[node]],
+            [data["height"]],
+            s=size,
+            zorder=3,
+            gid=f"{name}-node-{node}",
+            color="#dddddd" if faded else COLOURS[data["kind"]],
+            edgecolors="#d62728" if node in highlight_nodes else "black",
+            linewidths=2.2 if node in highlight_nodes else 0.6,
+        )
+    widest = max((graph.number_of_edges(u, v) for u, v in graph.edges()), default=1)
+    margin = 0.15 * spread + bow * max(1.0, (widest - 1) / 2 + 0.5)
+    ax.set_xlim(xs[0] - margin, xs[-1] + margin)
+    ax.set_ylim(min(heights) - 0.08 * h_span, max(heights) + 0.08 * h_span)
+    ax.set_xticks([])
+    ax.set_ylabel(graph.graph.get("axis", "z"))
+    for side in ("top", "right", "bottom"):
+        ax.spines[side].set_visible(False)
+    if title:
+        ax.set_title(title, fontsize=10)
+    if legend:
+        present = [k for k in KINDS if any(d == k for _, d in graph.nodes(data="kind"))]
+        handles = [
+            ax.scatter([], [], s=40, color=COLOURS[k], edgecolors="black", linewidths=0.6, label=k)
+            for k in present
+        ]
+        ax.legend(
+            handles=handles, loc="upper left", fontsize=7, frameon=False, bbox_to_anchor=(1.0, 1.0)
+        )
+    return DrawnGraph(n, arcs)
