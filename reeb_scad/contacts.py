@@ -20,38 +20,71 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """All pairs ``i < j`` of intersecting closed boxes, and each intersection's dimension.
 
     Returns ``(pairs, dims)``: an int64 array of shape (k, 2) and an int8 array
-    of shape (k,).  Sorts on the axis with the fewest overlapping candidates,
-    so the cost is O(n log n + c) for c candidate pairs on that axis.
+    of shape (k,).  Boxes are binned on a uniform grid (cells about the size of
+    a typical box); pairs are tested only within a cell and reported only in
+    the cell that holds the lower corner of their intersection, so each pair is
+    found once.  Sparse models cost O(n log n + k); only crowded cells, such as
+    long bars crossing, approach all pairs, as their k does.
     """
     n = len(boxes)
     if n < 2:
-        return np.empty((0, 2), np.int64), np.empty(0, np.int8)
+        return _empty()
     lo, hi = boxes[:, 0, :], boxes[:, 1, :]
-    best = None
-    for axis in range(3):
-        order = np.argsort(lo[:, axis], kind="stable")
-        ends = np.searchsorted(lo[order, axis], hi[order, axis], side="right")
-        counts = ends - np.arange(1, n + 1)
-        total = int(counts.sum())
-        if best is None or total < best[0]:
-            best = (total, order, counts)
-    _, order, counts = best
-    lo_s, hi_s = lo[order], hi[order]
+    origin = lo.min(axis=0)
+    cell = _cell_size(lo, hi)
+    first = np.floor((lo - origin) / cell).astype(np.int64)
+    last = np.floor((hi - origin) / cell).astype(np.int64)
+    spans = last - first + 1
+    # Coarsen the grid until every box covers few cells (bounds the binning).
+    while (spans.prod(axis=1)).sum() > 8 * n + 1_000_000:
+        cell = cell * 2
+        first = np.floor((lo - origin) / cell).astype(np.int64)
+        last = np.floor((hi - origin) / cell).astype(np.int64)
+        spans = last - first + 1
+    counts = spans.prod(axis=1)
+    box = np.repeat(np.arange(n), counts)
+    rank = np.arange(len(box)) - np.repeat(np.cumsum(counts) - counts, counts)
+    sy, sz = spans[box, 1], spans[box, 2]
+    cx = first[box, 0] + rank // (sy * sz)
+    cy = first[box, 1] + (rank // sz) % sy
+    cz = first[box, 2] + rank % sz
+    dims = last.max(axis=0) + 2
+    key = (cx * dims[1] + cy) * dims[2] + cz
+    order = np.lexsort((box, key))
+    key, box = key[order], box[order]
+    # Pairs within each cell: element p pairs with the later elements of its run.
+    run_end = np.searchsorted(key, key, side="right")
+    partners = run_end - np.arange(len(key)) - 1
     found_pairs, found_dims = [], []
-    for first, last in _chunks(counts):
-        sub = counts[first:last]
-        i = np.repeat(np.arange(first, last), sub)
-        within = np.arange(len(i)) - np.repeat(np.cumsum(sub) - sub, sub)
-        j = i + 1 + within
-        overlap = np.minimum(hi_s[i], hi_s[j]) - np.maximum(lo_s[i], lo_s[j])
+    for start, stop in _chunks(partners):
+        sub = partners[start:stop]
+        i = np.repeat(np.arange(start, stop), sub)
+        j = i + 1 + np.arange(len(i)) - np.repeat(np.cumsum(sub) - sub, sub)
+        a, b = box[i], box[j]
+        overlap = np.minimum(hi[a], hi[b]) - np.maximum(lo[a], lo[b])
         meets = (overlap >= 0).all(axis=1)
-        dims = (overlap[meets] > 0).sum(axis=1).astype(np.int8)
-        a, b = order[i[meets]], order[j[meets]]
+        a, b, overlap, cell_key = a[meets], b[meets], overlap[meets], key[i[meets]]
+        corner = np.floor((np.maximum(lo[a], lo[b]) - origin) / cell).astype(np.int64)
+        home = (corner[:, 0] * dims[1] + corner[:, 1]) * dims[2] + corner[:, 2]
+        once = home == cell_key
+        a, b = a[once], b[once]
         found_pairs.append(np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1))
-        found_dims.append(dims)
+        found_dims.append((overlap[once] > 0).sum(axis=1).astype(np.int8))
     if not found_pairs:
-        return np.empty((0, 2), np.int64), np.empty(0, np.int8)
+        return _empty()
     return np.concatenate(found_pairs).astype(np.int64), np.concatenate(found_dims)
+
+
+def _cell_size(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Grid cells about as large as a typical box on each axis (never zero)."""
+    extent = hi - lo
+    size = np.median(extent, axis=0)
+    span = hi.max(axis=0) - lo.min(axis=0)
+    return np.maximum(size, np.maximum(span, 1.0) * 1e-9)
+
+
+def _empty() -> tuple[np.ndarray, np.ndarray]:
+    return np.empty((0, 2), np.int64), np.empty(0, np.int8)
 
 
 def _chunks(counts: np.ndarray) -> Iterator[tuple[int, int]]:

@@ -7,12 +7,15 @@ connected only through area (volume overlap or a shared face patch); the
 level set includes the plane itself, so a cube resting on another continues
 its arc.
 
-Only the components an event touches are examined.  Contacts are found once
-(:mod:`reeb_scad.contacts`); merging is by relabelling the smaller component,
-and a component that loses boxes is searched again to see whether it split.
-Regular nodes are not created at all: a touched component with one slab
-component below and one above continues its arc.
-"""
+Only the components an event touches are examined, and the smaller side
+pays.  Contacts are found once (:mod:`reeb_scad.contacts`).  Every active box
+carries its component's label.  Components that meet at a level merge into
+the largest, relabelling only the others.  When boxes end, searches start
+from their remaining neighbours, one step each in turn, merging where they
+meet; as soon as all but one have run out, those are the pieces split off,
+and the one still running keeps the label without being explored.  Regular
+nodes are never created: a touched component with one slab component below
+and one above continues its arc."""
 
 from __future__ import annotations
 
@@ -57,151 +60,351 @@ class SweepResult:
 
 
 def sweep_solid(
-    boxes: np.ndarray, axis: int = 2, *, trace: bool = False, trace_labels: bool = False
+    boxes: np.ndarray,
+    axis: int = 2,
+    *,
+    trace: bool = False,
+    trace_labels: bool = False,
+    progress=None,
 ) -> SweepResult:
     """Sweep ``boxes`` (shape (n, 2, 3)) along ``axis``; see the module docstring.
 
     ``trace`` records a :class:`Step` per critical height; ``trace_labels``
     adds each box's component below and above (for drawings of small models).
+    ``progress(done, total)`` is called now and then on long sweeps.
     """
     n = len(boxes)
     pairs, dims = touching_pairs(boxes)
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
+    ptr, nb = indptr.tolist(), neighbours.tolist()
     low, high = boxes[:, 0, axis], boxes[:, 1, axis]
     levels = np.unique(np.concatenate([low, high]))
     start_level = np.searchsorted(levels, low)
     end_level = np.searchsorted(levels, high)
-    starts_by_level = _group(start_level, len(levels))
-    ends_by_level = _group(end_level, len(levels))
+    start_order, start_bounds = _by_level(start_level, len(levels))
+    end_order, end_bounds = _by_level(end_level, len(levels))
     weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, levels)
-
     centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
+    heights = levels.tolist()
+
     raw = RawGraph()
-    active = np.zeros(n, bool)
-    starting = np.zeros(n, bool)
-    label = np.full(n, -1, np.int64)
-    members: dict[int, list[int]] = {}
-    arc_from: dict[int, int] = {}  # label -> node its slab component's arc starts at
-    next_label = 0
+    state = _State(n, ptr, nb)
+    label, active, size, arc_from = state.label, state.active, state.size, state.arc_from
+    starting = bytearray(n)
     found_weak: list[WeakContact] = []
     open_slab_queries: list[tuple[int, int, int, int]] = []
-
-    def point(box: int, height: float) -> tuple[float, float, float]:
-        p = centre[box].copy()
-        p[axis] = height
-        return tuple(p)
-
     steps: list[Step] = []
-    for level, height in enumerate(levels):
-        starts = starts_by_level[level]
-        ends = ends_by_level[level]
-        starting[starts] = True
-        if trace:
-            step = Step(float(height), len(members), 0, starts.tolist(), ends.tolist(), [])
-            if trace_labels:
-                step.labels_below = {b: int(label[b]) for b in np.nonzero(active)[0].tolist()}
-            steps.append(step)
 
-        # Level components: the touched slab components below, merged with the
-        # boxes starting here through their contacts (union-find on keys:
-        # label >= 0 for a slab component, -1 - box for a starting box).
-        keys = UnionFind()
-        find = keys.find
-        for box in ends:
-            find(int(label[box]))
+    node_box: list[int] = []  # the box each node's point is taken from
+    node_height: list[float] = []
+
+    def node_at(box: int, height: float) -> int:
+        node_box.append(box)
+        node_height.append(height)
+        return len(node_box) - 1
+
+    at_level = weak.at_level
+    for level, height in enumerate(heights):
+        if progress is not None and level % 50_000 == 0:
+            progress(level, len(heights))
+        s0, s1, e0, e1 = (
+            start_bounds[level],
+            start_bounds[level + 1],
+            end_bounds[level],
+            end_bounds[level + 1],
+        )
+        if s1 - s0 + e1 - e0 == 1 and not trace and level not in at_level:
+            # One box begins or ends here: the common case away from ties.
+            if s1 > s0:
+                _single_start(state, start_order[s0], height, node_at, raw.arcs)
+            else:
+                _single_end(state, end_order[e0], height, node_at, raw.arcs)
+            if open_slab_queries or level in weak.slab_start:
+                open_slab_queries = _check_slabs(
+                    open_slab_queries, weak, level, heights, label, found_weak
+                )
+            continue
+        starts = start_order[s0:s1]
+        ends = end_order[e0:e1]
+        if trace:
+            step = Step(height, state.components, 0, starts, ends, [])
+            if trace_labels:
+                step.labels_below = state.labels()
+            steps.append(step)
         for box in starts:
-            own = find(-1 - int(box))
-            for other in neighbours[indptr[box] : indptr[box + 1]]:
+            starting[box] = 1
+
+        # Level components: touched labels and starting boxes, joined through
+        # the starting boxes' contacts (keys: label >= 0, or -1 - box).
+        keys = UnionFind()
+        find, parent = keys.find, keys.parent
+        witness: dict[int, int] = {}  # a box of each touched label
+        for box in ends:
+            find(label[box])
+            witness.setdefault(label[box], box)
+        for box in starts:
+            own = find(-1 - box)
+            for other in nb[ptr[box] : ptr[box + 1]]:
                 if active[other]:
-                    other_root = find(int(label[other]))
+                    key = label[other]
+                    witness.setdefault(key, other)
                 elif starting[other]:
-                    other_root = find(-1 - int(other))
+                    key = -1 - other
                 else:
                     continue
-                if other_root != own:
-                    keys.parent[other_root] = own
-        groups: dict[int, tuple[list[int], list[int]]] = {}
-        for key in list(keys.parent):
-            labels, new_boxes = groups.setdefault(find(key), ([], []))
-            (labels if key >= 0 else new_boxes).append(key if key >= 0 else -1 - key)
-
+                root = find(key)
+                if root != own:
+                    parent[root] = own
         for first, second, dim in weak.at_level.get(level, ()):
-            # A box from the slab below is keyed by its label, a new one by -1 - box.
-            first_key = find(int(label[first])) if active[first] else find(-1 - first)
-            second_key = find(int(label[second])) if active[second] else find(-1 - second)
-            if first_key != second_key:
-                found_weak.append(WeakContact(first, second, dim, float(height)))
+            a = find(label[first]) if active[first] else find(-1 - first)
+            b = find(label[second]) if active[second] else find(-1 - second)
+            if a != b:
+                found_weak.append(WeakContact(first, second, dim, height))
 
-        active[ends] = False
-        active[starts] = True
-        starting[starts] = False
-        ended = set(ends.tolist())
+        groups: dict[int, tuple[list[int], list[int]]] = {}
+        for key in list(parent):
+            labels, new_boxes = groups.setdefault(find(key), ([], []))
+            if key >= 0:
+                labels.append(key)
+            else:
+                new_boxes.append(-1 - key)
+        ended_of: dict[int, list[int]] = {}
+        for box in ends:
+            ended_of.setdefault(label[box], []).append(box)
 
+        # Merge each group into its largest component (others are relabelled).
+        merged = []
         for labels, new_boxes in groups.values():
-            boxes_here = [b for lab in labels for b in members[lab] if active[b]] + new_boxes
-            if any(b in ended for lab in labels for b in members[lab]):
-                above = _components(boxes_here, active, indptr, neighbours)
-            else:
-                above = [boxes_here] if boxes_here else []
+            host = max(labels, key=size.__getitem__) if labels else state.new_label(0)
+            for other in labels:
+                if other != host:
+                    state.relabel(witness[other], other, host)
+            for box in new_boxes:
+                label[box] = host
+            size[host] += len(new_boxes)
+            ended = [b for lab in labels for b in ended_of.get(lab, ())]
+            merged.append((labels, new_boxes, host, ended))
+        for box in ends:
+            active[box] = 0
+        for box in starts:
+            active[box] = 1
+            starting[box] = 0
+
+        # Split what lost boxes; make a node wherever the group is not regular.
+        for labels, new_boxes, host, ended in merged:
+            above = [host]
+            if ended:
+                size[host] -= len(ended)
+                for box in ended:
+                    label[box] = -1
+                if size[host] == 0:
+                    above = []
+                    state.components -= 1
+                else:
+                    above = state.split(ended, host)
             if len(labels) == 1 and len(above) == 1:
-                node = arc_from[labels[0]]  # regular: the arc goes on
-            else:
-                critical = [b for lab in labels for b in members[lab] if b in ended] + new_boxes
-                node = raw.add_node(height, point(min(critical), height))
-                raw.arcs.extend((arc_from[lab], node) for lab in labels)
-                if trace:
-                    step.nodes.append((len(labels), len(above)))
-            for lab in labels:
-                del members[lab], arc_from[lab]
-            for component in above:
-                label[component] = next_label
-                members[next_label] = component
-                arc_from[next_label] = node
-                next_label += 1
-
+                continue  # regular: the arc goes on
+            node = node_at(min(ended + new_boxes), height)
+            raw.arcs.extend((arc_from[lab], node) for lab in labels)
+            for lab in above:
+                arc_from[lab] = node
+            if trace:
+                step.nodes.append((len(labels), len(above)))
         if trace:
-            step.above = len(members)
+            step.above = state.components
             if trace_labels:
-                step.labels_above = {b: int(label[b]) for b in np.nonzero(active)[0].tolist()}
+                step.labels_above = state.labels()
 
-        open_slab_queries.extend(weak.slab_start.get(level, ()))
-        if open_slab_queries and level + 1 < len(levels):
-            still_open = []
-            for first, second, dim, last_level in open_slab_queries:
-                if label[first] != label[second]:
-                    mid = (levels[level] + levels[level + 1]) / 2
-                    found_weak.append(WeakContact(first, second, dim, float(mid)))
-                elif last_level > level + 1:
-                    still_open.append((first, second, dim, last_level))
-            open_slab_queries = still_open
+        open_slab_queries = _check_slabs(open_slab_queries, weak, level, heights, label, found_weak)
+    if node_box:
+        points = centre[node_box]
+        points[:, axis] = node_height
+        raw.heights = node_height
+        raw.points = [tuple(p) for p in points.tolist()]
     return SweepResult(raw, found_weak, steps)
 
 
-def _group(level_of_box: np.ndarray, count: int) -> list[np.ndarray]:
-    """Boxes grouped by level index, each group in box order."""
-    order = np.argsort(level_of_box, kind="stable")
-    bounds = np.searchsorted(level_of_box[order], np.arange(count + 1))
-    return [order[bounds[i] : bounds[i + 1]] for i in range(count)]
+def _single_start(state: _State, box: int, height: float, node_at, arcs) -> None:
+    label, active, size, arc_from = state.label, state.active, state.size, state.arc_from
+    touched: dict[int, int] = {}  # label -> a neighbour with it
+    for other in state.nb[state.ptr[box] : state.ptr[box + 1]]:
+        if active[other]:
+            touched.setdefault(label[other], other)
+    active[box] = 1
+    if len(touched) == 1:
+        (host,) = touched
+        label[box] = host
+        size[host] += 1
+        return
+    if not touched:
+        host = state.new_label(1)
+        label[box] = host
+        arc_from[host] = node_at(box, height)
+        return
+    host = max(touched, key=size.__getitem__)
+    node = node_at(box, height)
+    for lab, witness in touched.items():
+        arcs.append((arc_from[lab], node))
+        if lab != host:
+            state.relabel(witness, lab, host)
+    label[box] = host
+    size[host] += 1
+    arc_from[host] = node
 
 
-def _components(boxes: list[int], active, indptr, neighbours) -> list[list[int]]:
-    """Connected components of ``boxes`` through contacts between active boxes."""
-    seen: set[int] = set()
-    components = []
-    for seed in boxes:
-        if seed in seen:
-            continue
-        seen.add(seed)
-        component, frontier = [seed], [seed]
+def _single_end(state: _State, box: int, height: float, node_at, arcs) -> None:
+    label, size, arc_from = state.label, state.size, state.arc_from
+    host = label[box]
+    state.active[box] = 0
+    label[box] = -1
+    size[host] -= 1
+    if size[host] == 0:
+        state.components -= 1
+        arcs.append((arc_from[host], node_at(box, height)))
+        return
+    above = state.split([box], host)
+    if len(above) > 1:
+        node = node_at(box, height)
+        arcs.append((arc_from[host], node))
+        for lab in above:
+            arc_from[lab] = node
+
+
+def _check_slabs(queries, weak, level, heights, label, found):
+    """Edge and corner contacts along a run of slabs: apart in the slab above ``level``?"""
+    queries = queries + weak.slab_start.get(level, [])
+    if not queries or level + 1 >= len(heights):
+        return queries
+    still_open = []
+    for first, second, dim, last_level in queries:
+        if label[first] != label[second]:
+            found.append(WeakContact(first, second, dim, (heights[level] + heights[level + 1]) / 2))
+        elif last_level > level + 1:
+            still_open.append((first, second, dim, last_level))
+    return still_open
+
+
+class _State:
+    """Labels of the active boxes, and per label its size and where its arc starts."""
+
+    def __init__(self, n: int, ptr: list[int], nb: list[int]) -> None:
+        self.ptr, self.nb = ptr, nb
+        self.label = [-1] * n
+        self.active = bytearray(n)
+        self.size: list[int] = []
+        self.arc_from: list[int] = []
+        self.components = 0
+
+    def new_label(self, size: int) -> int:
+        self.size.append(size)
+        self.arc_from.append(-1)
+        self.components += 1
+        return len(self.size) - 1
+
+    def labels(self) -> dict[int, int]:
+        return {b: lab for b, lab in enumerate(self.label) if self.active[b]}
+
+    def relabel(self, seed: int, old: int, new: int) -> None:
+        """Move the component labelled ``old`` (containing ``seed``) to ``new``."""
+        label, active, ptr, nb = self.label, self.active, self.ptr, self.nb
+        label[seed] = new
+        frontier = [seed]
         while frontier:
             box = frontier.pop()
-            for other in neighbours[indptr[box] : indptr[box + 1]].tolist():
-                if active[other] and other not in seen:
-                    seen.add(other)
-                    component.append(other)
+            for other in nb[ptr[box] : ptr[box + 1]]:
+                if active[other] and label[other] == old:
+                    label[other] = new
                     frontier.append(other)
-        components.append(component)
-    return components
+        self.size[new] += self.size[old]
+        self.size[old] = 0
+        self.components -= 1
+
+    def split(self, ended: list[int], host: int) -> list[int]:
+        """The labels of the components ``host`` falls into once ``ended`` are gone.
+
+        Searches start from the ended boxes' active neighbours and take one
+        step each in turn; searches that meet merge.  When at most one merged
+        search is still running, the others are whole components: they get
+        new labels, and the one still running keeps ``host`` unexplored.
+        """
+        label, active, ptr, nb = self.label, self.active, self.ptr, self.nb
+        seeds = list(dict.fromkeys(o for b in ended for o in nb[ptr[b] : ptr[b + 1]] if active[o]))
+        if len(seeds) <= 1:
+            return [host]
+        owner = {box: i for i, box in enumerate(seeds)}
+        parent = list(range(len(seeds)))
+        queues = [[box] for box in seeds]
+        members = [[box] for box in seeds]
+        running = {i: 1 for i in range(len(seeds))}  # root -> searches still running
+
+        def root(i: int) -> int:
+            while parent[i] != i:
+                parent[i] = parent[parent[i]]
+                i = parent[i]
+            return i
+
+        # Seeds that touch each other are one search from the start; in dense
+        # models this alone usually settles that nothing split.
+        for i, box in enumerate(seeds):
+            a = root(i)
+            for other in nb[ptr[box] : ptr[box + 1]]:
+                j = owner.get(other)
+                if j is not None and j != i:
+                    b = root(j)
+                    if a != b:
+                        parent[b] = a
+                        running[a] = running.pop(a) + running.pop(b)
+        order = list(range(len(seeds)))
+        while len(running) > 1:
+            for i in order:
+                queue = queues[i]
+                if not queue:
+                    continue
+                box = queue.pop()
+                a = root(i)  # stays i's root: unions below keep a on top
+                for other in nb[ptr[box] : ptr[box + 1]]:
+                    j = owner.get(other)
+                    if j is None:
+                        if active[other]:
+                            owner[other] = i
+                            queue.append(other)
+                            members[i].append(other)
+                    elif j != i:
+                        b = root(j)
+                        if a != b:
+                            parent[b] = a
+                            running[a] = running.pop(a) + running.pop(b)
+                if not queue:
+                    r = root(i)
+                    running[r] -= 1
+                    if running[r] == 0:
+                        del running[r]
+                if len(running) <= 1:
+                    break
+            order = [i for i in order if queues[i]]
+        pieces: dict[int, list[int]] = {}
+        for i in range(len(seeds)):
+            r = root(i)
+            if r not in running:
+                pieces.setdefault(r, []).extend(members[i])
+        done = sorted(pieces.values(), key=len)
+        if not running:
+            done.pop()  # the largest whole piece keeps the host label
+        labels = [host]
+        for piece in done:
+            new = self.new_label(len(piece))
+            for box in piece:
+                label[box] = new
+            self.size[host] -= len(piece)
+            labels.append(new)
+        return labels
+
+
+def _by_level(level_of_box: np.ndarray, count: int) -> tuple[list[int], list[int]]:
+    """Boxes ordered by level index (box order within a level), and each level's bounds."""
+    order = np.argsort(level_of_box, kind="stable")
+    bounds = np.searchsorted(level_of_box[order], np.arange(count + 1))
+    return order.tolist(), bounds.tolist()
 
 
 @dataclass
