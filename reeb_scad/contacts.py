@@ -21,7 +21,7 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
     Returns ``(pairs, dims)``: an int64 array of shape (k, 2) and an int8 array
     of shape (k,).  Boxes are binned on a uniform grid (cells about the size of
-    a typical box); pairs are tested only within a cell and reported only in
+    twice a typical box); pairs are tested only within a cell and reported only in
     the cell that holds the lower corner of their intersection, so each pair is
     found once.  Sparse models cost O(n log n + k); only crowded cells, such as
     long bars crossing, approach all pairs, as their k does.
@@ -50,7 +50,7 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     cz = first[box, 2] + rank % sz
     dims = last.max(axis=0) + 2
     key = (cx * dims[1] + cy) * dims[2] + cz
-    order = np.lexsort((box, key))
+    order = np.argsort(key, kind="stable")  # boxes are already in order within a key
     key, box = key[order], box[order]
     # Pairs within each cell: element p pairs with the later elements of its run.
     run_end = np.searchsorted(key, key, side="right")
@@ -76,9 +76,9 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _cell_size(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Grid cells about as large as a typical box on each axis (never zero)."""
+    """Grid cells about twice a typical box on each axis (never zero): measured best."""
     extent = hi - lo
-    size = np.median(extent, axis=0)
+    size = 2.0 * np.median(extent, axis=0)
     span = hi.max(axis=0) - lo.min(axis=0)
     return np.maximum(size, np.maximum(span, 1.0) * 1e-9)
 

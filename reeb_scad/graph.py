@@ -9,10 +9,12 @@ above) removed, parallel arcs kept, nodes numbered in height order and given
 
 from __future__ import annotations
 
+import gc
 import warnings
 from dataclasses import dataclass, field
 
 import networkx as nx
+import numpy as np
 
 KINDS = ("min", "max", "join", "split", "saddle")
 
@@ -43,49 +45,77 @@ def node_kind(down: int, up: int) -> str:
     return "saddle"
 
 
-def remove_regular_nodes(graph: nx.MultiDiGraph) -> None:
-    """Splice out every node with exactly one arc below and one above, in place."""
-    for node in list(graph.nodes):
-        if graph.in_degree(node) == 1 and graph.out_degree(node) == 1:
-            (below, _), (_, above) = (
-                next(iter(graph.in_edges(node))),
-                next(iter(graph.out_edges(node))),
-            )
-            graph.remove_node(node)
-            graph.add_edge(below, above)
-
-
 def build_graph(
     raw: RawGraph, *, axis: str, domain: str, method: str, keep_regular: bool = False
 ) -> nx.MultiDiGraph:
     """The user-facing graph of a :class:`RawGraph` (see the module docstring).
 
     ``keep_regular`` leaves nodes with one arc below and one above in place,
-    for showing a method's own output as it is.
+    for showing a method's own output as it is.  Works on arrays, so graphs of
+    millions of nodes are built in seconds.
     """
-    work = nx.MultiDiGraph()
-    work.add_nodes_from(range(len(raw.heights)))
-    work.add_edges_from(raw.arcs)
-    if not keep_regular:
-        remove_regular_nodes(work)
-    order = sorted(work.nodes, key=lambda v: (raw.heights[v], raw.points[v]))
-    number = {old: new for new, old in enumerate(order)}
+    count = len(raw.heights)
+    arcs = np.asarray(raw.arcs, dtype=np.int64).reshape(-1, 2)
+    keep = np.ones(count, bool)
+    if not keep_regular and len(arcs):
+        arcs, keep = _splice_regular(arcs, count)
+    heights = np.asarray(raw.heights, dtype=np.float64)
+    points = np.asarray(raw.points, dtype=np.float64).reshape(-1, 3)
+    kept = np.nonzero(keep)[0]
+    order = kept[np.lexsort((points[kept, 2], points[kept, 1], points[kept, 0], heights[kept]))]
+    number = np.full(count, -1, np.int64)
+    number[order] = np.arange(len(order))
+    arcs = number[arcs]
+    arcs = arcs[np.lexsort((arcs[:, 1], arcs[:, 0]))] if len(arcs) else arcs
+    down = np.bincount(arcs[:, 1], minlength=len(order)) if len(arcs) else np.zeros(len(order), int)
+    up = np.bincount(arcs[:, 0], minlength=len(order)) if len(arcs) else np.zeros(len(order), int)
     graph = nx.MultiDiGraph(axis=axis, domain=domain, method=method)
-    for old in order:
-        down, up = work.in_degree(old), work.out_degree(old)
-        x, y, z = raw.points[old]
-        graph.add_node(
-            number[old],
-            height=raw.heights[old],
-            kind=node_kind(down, up),
-            down=down,
-            up=up,
-            x=x,
-            y=y,
-            z=z,
+    paused = gc.isenabled()
+    gc.disable()  # millions of attribute dicts, no cycles
+    try:
+        h, p, d, u = heights[order].tolist(), points[order].tolist(), down.tolist(), up.tolist()
+        graph.add_nodes_from(
+            (
+                i,
+                {
+                    "height": h[i],
+                    "kind": node_kind(d[i], u[i]),
+                    "down": d[i],
+                    "up": u[i],
+                    "x": p[i][0],
+                    "y": p[i][1],
+                    "z": p[i][2],
+                },
+            )
+            for i in range(len(order))
         )
-    graph.add_edges_from(sorted((number[u], number[v]) for u, v in work.edges()))
+        graph.add_edges_from(map(tuple, arcs.tolist()))
+    finally:
+        if paused:
+            gc.enable()
     return graph
+
+
+def _splice_regular(arcs: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Arcs with every chain through regular nodes (one arc in, one out) made one arc."""
+    down = np.bincount(arcs[:, 1], minlength=count)
+    up = np.bincount(arcs[:, 0], minlength=count)
+    regular = (down == 1) & (up == 1)
+    # For a regular node, the node its one arc above leads to; follow the chain
+    # by pointer doubling until it reaches a node that is not regular.
+    ahead = np.arange(count)
+    out_of_regular = regular[arcs[:, 0]]
+    ahead[arcs[out_of_regular, 0]] = arcs[out_of_regular, 1]
+    for _ in range(64):  # doubling: 64 rounds cover any chain
+        step = np.where(regular[ahead], ahead[ahead], ahead)
+        if np.array_equal(step, ahead):
+            break
+        ahead = step
+    else:
+        raise ValueError("arcs through regular nodes form a cycle: arcs must point upward")
+    start_arcs = arcs[~out_of_regular]
+    end = np.where(regular[start_arcs[:, 1]], ahead[start_arcs[:, 1]], start_arcs[:, 1])
+    return np.stack([start_arcs[:, 0], end], axis=1), ~regular
 
 
 def loop_count(graph: nx.MultiGraph | nx.MultiDiGraph) -> int:

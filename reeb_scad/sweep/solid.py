@@ -19,6 +19,7 @@ and one above continues its arc."""
 
 from __future__ import annotations
 
+import gc
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -73,6 +74,18 @@ def sweep_solid(
     adds each box's component below and above (for drawings of small models).
     ``progress(done, total)`` is called now and then on long sweeps.
     """
+    # The sweep makes millions of small objects and no reference cycles; the
+    # cyclic collector's full passes over them would make it superlinear.
+    paused = gc.isenabled()
+    gc.disable()
+    try:
+        return _sweep(boxes, axis, trace, trace_labels, progress)
+    finally:
+        if paused:
+            gc.enable()
+
+
+def _sweep(boxes, axis, trace, trace_labels, progress) -> SweepResult:
     n = len(boxes)
     pairs, dims = touching_pairs(boxes)
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
