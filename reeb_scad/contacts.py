@@ -20,27 +20,22 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """All pairs ``i < j`` of intersecting closed boxes, and each intersection's dimension.
 
     Returns ``(pairs, dims)``: an int64 array of shape (k, 2) and an int8 array
-    of shape (k,).  Boxes are binned on a uniform grid (cells about the size of
-    twice a typical box); pairs are tested only within a cell and reported only in
-    the cell that holds the lower corner of their intersection, so each pair is
-    found once.  Sparse models cost O(n log n + k); only crowded cells, such as
-    long bars crossing, approach all pairs, as their k does.
+    of shape (k,).  Boxes are binned on a uniform grid (cells a small multiple
+    of a typical box, by estimated cost); pairs are tested only within a cell
+    and reported only in the cell that holds the lower corner of their
+    intersection, so each pair is found once.  Sparse models cost
+    O(n log n + k); only crowded cells, such as long bars crossing, approach
+    all pairs, as their k does.
     """
     n = len(boxes)
     if n < 2:
         return _empty()
     lo, hi = boxes[:, 0, :], boxes[:, 1, :]
     origin = lo.min(axis=0)
-    cell = _cell_size(lo, hi)
+    cell = _cell_size(lo, hi, origin)
     first = np.floor((lo - origin) / cell).astype(np.int64)
     last = np.floor((hi - origin) / cell).astype(np.int64)
     spans = last - first + 1
-    # Coarsen the grid until every box covers few cells (bounds the binning).
-    while (spans.prod(axis=1)).sum() > 8 * n + 1_000_000:
-        cell = cell * 2
-        first = np.floor((lo - origin) / cell).astype(np.int64)
-        last = np.floor((hi - origin) / cell).astype(np.int64)
-        spans = last - first + 1
     counts = spans.prod(axis=1)
     box = np.repeat(np.arange(n), counts)
     rank = np.arange(len(box)) - np.repeat(np.cumsum(counts) - counts, counts)
@@ -75,12 +70,27 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(found_pairs).astype(np.int64), np.concatenate(found_dims)
 
 
-def _cell_size(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Grid cells about twice a typical box on each axis (never zero): measured best."""
+def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray:
+    """The grid cell, chosen among multiples of the median box by estimated cost.
+
+    Small cells make each box cover many cells (binning costs); large ones
+    crowd many boxes into a cell (pair tests cost).  For each candidate the
+    number of (box, cell) entries is exact and the pairs per cell are
+    estimated as if the entries were spread evenly over the occupied extent.
+    """
     extent = hi - lo
-    size = 2.0 * np.median(extent, axis=0)
-    span = hi.max(axis=0) - lo.min(axis=0)
-    return np.maximum(size, np.maximum(span, 1.0) * 1e-9)
+    span = hi.max(axis=0) - origin
+    base = np.maximum(np.median(extent, axis=0), np.maximum(span, 1.0) * 1e-9)
+    best, best_cost = base, np.inf
+    for factor in (0.5, 1.0, 2.0, 4.0, 8.0):
+        cell = base * factor
+        spans = np.floor((hi - origin) / cell) - np.floor((lo - origin) / cell) + 1
+        entries = float(spans.prod(axis=1).sum())
+        cells = float(np.prod(np.floor(span / cell) + 1))
+        cost = entries + entries * entries / (2 * min(cells, entries))
+        if cost < best_cost:
+            best, best_cost = cell, cost
+    return best
 
 
 def _empty() -> tuple[np.ndarray, np.ndarray]:

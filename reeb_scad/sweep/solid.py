@@ -307,6 +307,9 @@ class _State:
         self.size: list[int] = []
         self.arc_from: list[int] = []
         self.components = 0
+        self.stamp = [0] * n  # generation in which a split search last reached a box
+        self.owner = [0] * n  # and which search
+        self.generation = 0
 
     def new_label(self, size: int) -> int:
         self.size.append(size)
@@ -339,15 +342,23 @@ class _State:
         step each in turn; searches that meet merge.  When at most one merged
         search is still running, the others are whole components: they get
         new labels, and the one still running keeps ``host`` unexplored.
+        Which search owns a box is kept in per-box lists stamped with a
+        generation number, so nothing needs clearing between calls.
         """
         label, active, ptr, nb = self.label, self.active, self.ptr, self.nb
-        seeds = list(dict.fromkeys(o for b in ended for o in nb[ptr[b] : ptr[b + 1]] if active[o]))
+        stamp, owner = self.stamp, self.owner
+        self.generation += 1
+        gen = self.generation
+        seeds = []
+        for b in ended:
+            for o in nb[ptr[b] : ptr[b + 1]]:
+                if active[o] and stamp[o] != gen:
+                    stamp[o] = gen
+                    owner[o] = len(seeds)
+                    seeds.append(o)
         if len(seeds) <= 1:
             return [host]
-        owner = {box: i for i, box in enumerate(seeds)}
         parent = list(range(len(seeds)))
-        queues = [[box] for box in seeds]
-        members = [[box] for box in seeds]
         running = {i: 1 for i in range(len(seeds))}  # root -> searches still running
 
         def root(i: int) -> int:
@@ -361,12 +372,15 @@ class _State:
         for i, box in enumerate(seeds):
             a = root(i)
             for other in nb[ptr[box] : ptr[box + 1]]:
-                j = owner.get(other)
-                if j is not None and j != i:
-                    b = root(j)
+                if stamp[other] == gen:
+                    b = root(owner[other])
                     if a != b:
                         parent[b] = a
                         running[a] = running.pop(a) + running.pop(b)
+            if len(running) == 1:
+                return [host]
+        queues = [[box] for box in seeds]
+        members = [[box] for box in seeds]
         order = list(range(len(seeds)))
         while len(running) > 1:
             for i in order:
@@ -376,14 +390,14 @@ class _State:
                 box = queue.pop()
                 a = root(i)  # stays i's root: unions below keep a on top
                 for other in nb[ptr[box] : ptr[box + 1]]:
-                    j = owner.get(other)
-                    if j is None:
+                    if stamp[other] != gen:
                         if active[other]:
+                            stamp[other] = gen
                             owner[other] = i
                             queue.append(other)
                             members[i].append(other)
-                    elif j != i:
-                        b = root(j)
+                    else:
+                        b = root(owner[other])
                         if a != b:
                             parent[b] = a
                             running[a] = running.pop(a) + running.pop(b)
