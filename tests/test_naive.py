@@ -93,3 +93,20 @@ def distinct_height_models(draw):
 def test_naive_agrees_when_heights_are_distinct(boxes):
     """Under the paper's own assumption (distinct critical heights) the transcription is right."""
     assert same_graph(reeb_scad.reeb_graph(boxes, method="naive"), reeb_scad.reeb_graph(boxes))
+
+
+def test_sweep_matches_naive_on_a_larger_model_with_distinct_heights():
+    """200 boxes in one tangle: merges, and splits into several pieces at once."""
+    rng = np.random.default_rng(11)
+    n = 200
+    heights = rng.permutation(2 * n).reshape(n, 2)
+    heights.sort(axis=1)
+    xy = rng.integers(0, 12, (n, 2))
+    size = rng.integers(1, 4, (n, 2))
+    boxes = np.zeros((n, 2, 3))
+    boxes[:, 0, :2], boxes[:, 1, :2] = xy, xy + size
+    boxes[:, 0, 2], boxes[:, 1, 2] = heights[:, 0], heights[:, 1]
+    sweep = reeb_scad.reeb_graph(boxes)
+    kinds = [k for _, k in sweep.nodes(data="kind")]
+    assert kinds.count("split") >= 5 and kinds.count("join") >= 5
+    assert same_graph(reeb_scad.reeb_graph(boxes, method="naive"), sweep)

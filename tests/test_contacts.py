@@ -1,0 +1,56 @@
+"""Contacts against brute force: every intersecting pair once, with its dimension."""
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from strategies import models
+
+from reeb_scad.contacts import adjacency, touching_pairs
+
+
+def brute_force(boxes):
+    found = {}
+    for i in range(len(boxes)):
+        for j in range(i + 1, len(boxes)):
+            overlap = np.minimum(boxes[i, 1], boxes[j, 1]) - np.maximum(boxes[i, 0], boxes[j, 0])
+            if (overlap >= 0).all():
+                found[(i, j)] = int((overlap > 0).sum())
+    return found
+
+
+def as_dict(pairs, dims):
+    assert len({tuple(p) for p in pairs.tolist()}) == len(pairs)  # each pair once
+    assert (pairs[:, 0] < pairs[:, 1]).all()
+    return {(int(a), int(b)): int(d) for (a, b), d in zip(pairs, dims)}
+
+
+@settings(max_examples=300)
+@given(models("integer", max_boxes=20))
+def test_contacts_match_brute_force(boxes):
+    assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+
+
+@settings(max_examples=100)
+@given(models("half", max_boxes=20), st.integers(0, 2), st.integers(1, 30))
+def test_contacts_with_long_bars(boxes, axis, stretch):
+    boxes = boxes.copy()
+    boxes[::2, 1, axis] += stretch  # every other box a long bar
+    assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+
+
+def test_dense_and_sparse_random_clutter():
+    rng = np.random.default_rng(5)
+    for side in (3.0, 30.0):
+        lo = rng.uniform(0, side, (400, 3))
+        boxes = np.stack([lo, lo + rng.uniform(0.2, 2.5, (400, 3))], axis=1)
+        assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+
+
+def test_adjacency_lists_both_directions():
+    indptr, neighbours = adjacency(4, np.array([[0, 1], [1, 3], [0, 3]]))
+    assert [sorted(neighbours[indptr[v] : indptr[v + 1]].tolist()) for v in range(4)] == [
+        [1, 3],
+        [0, 3],
+        [],
+        [0, 1],
+    ]
