@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools figures clean
+.PHONY: demo test lint tools figures bench clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,15 @@ test: $(BIN)/.installed tools lint
 # The seed paper's Figures 1, 8 and 9, from the models in models/ (PNG and SVG).
 figures: $(BIN)/.installed
 	MPLBACKEND=Agg $(BIN)/python -m reeb_scad.draw.figures --models models --out figures
+
+# Every method on growing models: bench/results.md and bench/scaling.png.
+# Installs the bench extra (VTK, about 600 MB) on first use.
+$(BIN)/.bench: $(BIN)/.installed
+	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	touch $@
+
+bench: $(BIN)/.bench
+	MPLBACKEND=Agg $(BIN)/python bench/run.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis

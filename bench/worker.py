@@ -1,6 +1,6 @@
 """Run one method on one model, in its own process; print seconds and peak memory as JSON.
 
-    python bench/worker.py METHOD FAMILY N
+python bench/worker.py METHOD FAMILY N
 """
 
 from __future__ import annotations
@@ -60,8 +60,10 @@ def _vtk_reeb(vertices, triangles):
     points.SetData(numpy_to_vtk(np.ascontiguousarray(vertices), deep=True))
     cells = vtkCellArray()
     offsets = np.arange(0, 3 * len(triangles) + 1, 3, dtype=np.int64)
-    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=True),
-                  numpy_to_vtkIdTypeArray(triangles.ravel().astype(np.int64), deep=True))
+    cells.SetData(
+        numpy_to_vtkIdTypeArray(offsets, deep=True),
+        numpy_to_vtkIdTypeArray(triangles.ravel().astype(np.int64), deep=True),
+    )
     poly = vtkPolyData()
     poly.SetPoints(points)
     poly.SetPolys(cells)
@@ -78,6 +80,7 @@ def _vtk_reeb(vertices, triangles):
 
 def main() -> None:
     method, family, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
+    run(method, FAMILIES[family](2))()  # warm up: imports and first calls stay off the clock
     boxes = FAMILIES[family](n)
     job = run(method, boxes)
     start = time.perf_counter()
