@@ -78,6 +78,21 @@ def _vtk_reeb(vertices, triangles):
     return graph.GetNumberOfVertices(), graph.GetNumberOfEdges()
 
 
+def _peak_mb() -> float:
+    """This process's peak resident memory.
+
+    VmHWM belongs to the address space made at exec; ru_maxrss would also
+    count the parent's memory at fork time, since Linux keeps it across exec.
+    """
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
 def main() -> None:
     method, family, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
     run(method, FAMILIES[family](2))()  # warm up: imports and first calls stay off the clock
@@ -86,7 +101,7 @@ def main() -> None:
     start = time.perf_counter()
     job()
     seconds = time.perf_counter() - start
-    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    peak_mb = _peak_mb()
     print(json.dumps({"seconds": seconds, "peak_mb": peak_mb, "boxes": len(boxes)}))
 
 

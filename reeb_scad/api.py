@@ -40,6 +40,7 @@ def reeb_graph(
     method: str = "sweep",
     *,
     raw: bool = False,
+    progress=None,
 ) -> nx.MultiDiGraph:
     """The Reeb graph of the height ``axis`` on a model or an (n, 2, 3) array of boxes.
 
@@ -52,7 +53,8 @@ def reeb_graph(
     (level sets are boundary curves); ``method="mesh"`` meshes the union with
     manifold3d and runs ascending paths, so it computes the surface graph.
     ``raw=True`` (mesh only) keeps the tie-broken graph with its extra saddle
-    pairs at tied heights instead of merging them.
+    pairs at tied heights instead of merging them.  ``progress(done, total)``
+    is called now and then during a long sweep.
     """
     if not isinstance(model, Model):
         model = Model(as_boxes(model))
@@ -75,7 +77,7 @@ def reeb_graph(
     if method == "sweep":
         from reeb_scad.sweep.solid import sweep_solid
 
-        result = sweep_solid(model.boxes, axis_index)
+        result = sweep_solid(model.boxes, axis_index, progress=progress)
         raw, warnings = (
             result.graph,
             [_contact_warning(model, c, axis_index) for c in result.weak_contacts],

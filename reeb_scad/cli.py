@@ -40,6 +40,16 @@ methods that disagree for no known reason), 2 bad usage.
 """
 
 MAX_WARNINGS = 20
+PROGRESS_FROM = 100_000  # boxes: report the sweep's progress on stderr from this size
+
+
+def _progress(done: int, total: int) -> None:
+    if done:
+        print(
+            f"reeb-scad: sweep {100 * done // total}% ({done} of {total} heights)",
+            file=sys.stderr,
+            flush=True,
+        )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -161,7 +171,12 @@ def _run(args: argparse.Namespace) -> int:
         sys.stdout.write(format_comparison(result, title))
         return 0 if result.ok else 1
     graph = api.reeb_graph(
-        model, axis=args.axis, domain=args.domain, method=args.method, raw=args.raw
+        model,
+        axis=args.axis,
+        domain=args.domain,
+        method=args.method,
+        raw=args.raw,
+        progress=_progress if len(model) >= PROGRESS_FROM else None,
     )
     if not _report(graph.graph["warnings"], args.strict):
         return 1

@@ -269,3 +269,16 @@ def test_usage_errors_for_mesh_options(torus):
     assert run(torus, "--raw").returncode == 2
     assert run(torus, "--method", "mesh", "--domain", "solid").returncode == 2
     assert run(torus, "--compare", "--json", "-").returncode == 2
+
+
+def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path):
+    from reeb_scad import cli
+    from reeb_scad.sweep import solid
+
+    monkeypatch.setattr(cli, "PROGRESS_FROM", 1)
+    monkeypatch.setattr(solid, "PROGRESS_EVERY", 50)
+    path = tmp_path / "row.scad"
+    path.write_text("".join(f"translate([{3 * i}, 0, {i}]) cube(1);\n" for i in range(100)))
+    assert cli.main([str(path), "--json", str(tmp_path / "g.json")]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert err == [f"reeb-scad: sweep {p}% ({d} of 101 heights)" for p, d in ((49, 50), (99, 100))]

@@ -28,6 +28,8 @@ from reeb_scad.connectivity import UnionFind
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
 
+PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
+
 
 @dataclass
 class WeakContact:
@@ -118,7 +120,7 @@ def _sweep(boxes, axis, trace, trace_labels, progress) -> SweepResult:
 
     at_level = weak.at_level
     for level, height in enumerate(heights):
-        if progress is not None and level % 50_000 == 0:
+        if progress is not None and level % PROGRESS_EVERY == 0:
             progress(level, len(heights))
         s0, s1, e0, e1 = (
             start_bounds[level],
