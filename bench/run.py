@@ -29,9 +29,10 @@ sys.path.insert(0, str(HERE))
 from families import FAMILIES  # noqa: E402
 
 SIZES = [10, 100, 1000, 10_000, 100_000, 1_000_000]
-METHODS = ["sweep", "naive", "union", "mesh", "cereeberus", "vtk"]
+METHODS = ["sweep", "sweep-arrays", "naive", "union", "mesh", "cereeberus", "vtk"]
 LABELS = {
     "sweep": "sweep (reeb-scad)",
+    "sweep-arrays": "sweep, graph as arrays",
     "naive": "paper's Algorithm 1",
     "union": "manifold3d union alone",
     "mesh": "union + ascending paths",
@@ -181,8 +182,9 @@ def format_report(results, methods, missing, end_to_end, families) -> str:
         f"Measured in one run of `make bench` on {os.cpu_count()} cores (a shared, noisy machine):",
         "wall time of the method alone (models are built first), median of 3 runs where a",
         "run takes under 10 s, peak memory of the worker process, and in brackets each time",
-        "as a ratio to the sweep's at the same size.  The sweep's time includes building",
-        "the networkx graph; the mesh peers are timed on a mesh made before the clock starts.",
+        "as a ratio to the sweep's at the same size.  'sweep' is `reeb_scad.reeb_graph`, which",
+        "includes building the networkx graph users get; 'sweep, graph as arrays' is the sweep",
+        "alone (`sweep_solid`).  The mesh peers are timed on a mesh made before the clock starts.",
         "",
     ]
     if missing:
@@ -226,33 +228,40 @@ def targets(results, end_to_end) -> list[str]:
 
     for n in (10_000, 100_000):
         for family in ("sparse", "dense"):
-            s, u = _seconds(results, family, "sweep", n), _seconds(results, family, "union", n)
-            if s and u:
-                check(
-                    f"{family}, n = {n}: sweep {s:.3g} s = {s / u:.3f} x the union's {u:.3g} s "
-                    "(target at most 0.1)",
-                    s <= 0.1 * u,
-                )
-    s, v = _seconds(results, "dense", "sweep", 1000), _seconds(results, "dense", "naive", 1000)
-    if s and v:
-        check(
-            f"dense, n = 1000: the paper's algorithm {v:.3g} s = {v / s:.0f} x the sweep's "
-            f"{s:.3g} s (target at least 1000)",
-            v >= 1000 * s,
-        )
-    r = results.get(("sparse", "sweep", 1_000_000))
-    if r and r["status"] == "ok":
-        check(
-            f"sparse, n = 10^6: {r['seconds']:.3g} s and {r['peak_mb']:.0f} MB "
-            "(target under 60 s and 4096 MB)",
-            r["seconds"] < 60 and r["peak_mb"] < 4096,
-        )
-    a, b = (
-        _seconds(results, "sparse", "sweep", 100_000),
-        _seconds(results, "sparse", "sweep", 1_000_000),
-    )
-    if a and b:
-        check(f"sparse, 10^5 to 10^6: time grows {b / a:.1f}-fold (target at most 13)", b / a <= 13)
+            u = _seconds(results, family, "union", n)
+            for method in ("sweep", "sweep-arrays"):
+                s = _seconds(results, family, method, n)
+                if s and u:
+                    check(
+                        f"{family}, n = {n}: {LABELS[method]} {s:.3g} s = {s / u:.3f} x the "
+                        f"union's {u:.3g} s (target at most 0.1)",
+                        s <= 0.1 * u,
+                    )
+    v = _seconds(results, "dense", "naive", 1000)
+    for method in ("sweep", "sweep-arrays"):
+        s = _seconds(results, "dense", method, 1000)
+        if s and v:
+            check(
+                f"dense, n = 1000: the paper's algorithm {v:.3g} s = {v / s:.0f} x the "
+                f"{LABELS[method]}'s {s:.3g} s (target at least 1000)",
+                v >= 1000 * s,
+            )
+    for method in ("sweep", "sweep-arrays"):
+        r = results.get(("sparse", method, 1_000_000))
+        if r and r["status"] == "ok":
+            check(
+                f"sparse, n = 10^6: {LABELS[method]} {r['seconds']:.3g} s and "
+                f"{r['peak_mb']:.0f} MB (target under 60 s and 4096 MB)",
+                r["seconds"] < 60 and r["peak_mb"] < 4096,
+            )
+        a = _seconds(results, "sparse", method, 100_000)
+        b = _seconds(results, "sparse", method, 1_000_000)
+        if a and b:
+            check(
+                f"sparse, 10^5 to 10^6: {LABELS[method]} time grows {b / a:.1f}-fold "
+                "(target at most 13)",
+                b / a <= 13,
+            )
     if end_to_end and end_to_end["status"] == "ok":
         c, u = end_to_end["cli"], end_to_end["union"]
         check(

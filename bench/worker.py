@@ -25,6 +25,10 @@ def run(method: str, boxes):
 
     if method == "sweep":
         return lambda: reeb_scad.reeb_graph(boxes)
+    if method == "sweep-arrays":
+        from reeb_scad.sweep.solid import sweep_solid
+
+        return lambda: sweep_solid(boxes)
     if method == "naive":
         return lambda: reeb_scad.reeb_graph(boxes, method="naive")
     if method == "union":
