@@ -34,6 +34,11 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     origin = lo.min(axis=0)
     cell = _cell_size(lo, hi, origin)
     first = np.floor((lo - origin) / cell).astype(np.int64)
+    # Work on the boxes renumbered in the order of their first cell: boxes
+    # that meet then sit close in memory, which keeps large models in cache.
+    dims = (np.floor((hi.max(axis=0) - origin) / cell).astype(np.int64)) + 2
+    local = np.argsort((first[:, 0] * dims[1] + first[:, 1]) * dims[2] + first[:, 2], kind="stable")
+    lo, hi, first = lo[local], hi[local], first[local]
     last = np.floor((hi - origin) / cell).astype(np.int64)
     spans = last - first + 1
     counts = spans.prod(axis=1)
@@ -43,7 +48,6 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     cx = first[box, 0] + rank // (sy * sz)
     cy = first[box, 1] + (rank // sz) % sy
     cz = first[box, 2] + rank % sz
-    dims = last.max(axis=0) + 2
     key = (cx * dims[1] + cy) * dims[2] + cz
     order = np.argsort(key, kind="stable")  # boxes are already in order within a key
     key, box = key[order], box[order]
@@ -62,7 +66,7 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         corner = np.floor((np.maximum(lo[a], lo[b]) - origin) / cell).astype(np.int64)
         home = (corner[:, 0] * dims[1] + corner[:, 1]) * dims[2] + corner[:, 2]
         once = home == cell_key
-        a, b = a[once], b[once]
+        a, b = local[a[once]], local[b[once]]  # back to the caller's numbering
         found_pairs.append(np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1))
         found_dims.append((overlap[once] > 0).sum(axis=1).astype(np.int8))
     if not found_pairs:

@@ -81,13 +81,32 @@ def sweep_solid(
     paused = gc.isenabled()
     gc.disable()
     try:
-        return _sweep(boxes, axis, trace, trace_labels, progress)
+        # Work on the boxes numbered by their bottoms: boxes that meet then
+        # sit close in memory, which keeps large models in cache.
+        perm = np.argsort(boxes[:, 0, axis], kind="stable")
+        result = _sweep(boxes[perm], axis, trace, trace_labels, progress, perm.tolist())
+        return _renumbered(result, perm.tolist())
     finally:
         if paused:
             gc.enable()
 
 
-def _sweep(boxes, axis, trace, trace_labels, progress) -> SweepResult:
+def _renumbered(result: SweepResult, original: list[int]) -> SweepResult:
+    """The result in the caller's box numbering."""
+    for contact in result.weak_contacts:
+        a, b = original[contact.first], original[contact.second]
+        contact.first, contact.second = min(a, b), max(a, b)
+    for step in result.steps:
+        step.starts = sorted(original[b] for b in step.starts)
+        step.ends = sorted(original[b] for b in step.ends)
+        for name in ("labels_below", "labels_above"):
+            labels = getattr(step, name)
+            if labels is not None:
+                setattr(step, name, {original[b]: lab for b, lab in labels.items()})
+    return result
+
+
+def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> SweepResult:
     n = len(boxes)
     pairs, dims = touching_pairs(boxes)
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
@@ -219,7 +238,7 @@ def _sweep(boxes, axis, trace, trace_labels, progress) -> SweepResult:
                     above = state.split(ended, host)
             if len(labels) == 1 and len(above) == 1:
                 continue  # regular: the arc goes on
-            node = node_at(min(ended + new_boxes), height)
+            node = node_at(min(ended + new_boxes, key=original.__getitem__), height)
             raw.arcs.extend((arc_from[lab], node) for lab in labels)
             for lab in above:
                 arc_from[lab] = node
