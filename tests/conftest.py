@@ -1,4 +1,6 @@
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -17,3 +19,14 @@ MODELS = ROOT / "models"
 @pytest.fixture
 def models_dir() -> Path:
     return MODELS
+
+
+def run_cli(*args, stdin=None) -> subprocess.CompletedProcess:
+    """``reeb-scad ARGS`` in a fresh interpreter, as a user runs it."""
+    return subprocess.run(
+        [sys.executable, "-m", "reeb_scad", *map(str, args)],
+        capture_output=True,
+        text=True,
+        input=stdin,
+        timeout=300,
+    )

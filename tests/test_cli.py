@@ -5,9 +5,9 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 
 import pytest
+from conftest import run_cli as run
 
 from reeb_scad.cli import main
 
@@ -22,16 +22,6 @@ def torus(tmp_path):
     path = tmp_path / "torus.scad"
     path.write_text(TORUS)
     return path
-
-
-def run(*args, stdin=None):
-    return subprocess.run(
-        [sys.executable, "-m", "reeb_scad", *map(str, args)],
-        capture_output=True,
-        text=True,
-        input=stdin,
-        timeout=120,
-    )
 
 
 def test_summary_on_stdout(torus):

@@ -1,31 +1,16 @@
 """--compare: every method side by side, agreements, and the explained differences."""
 
-import subprocess
-import sys
-
 import numpy as np
 import pytest
-from conftest import MODELS
+from conftest import MODELS, run_cli
 
 import reeb_scad
 from reeb_scad.compare import compare, format_comparison
+from reeb_scad.draw.figures import GALLERY  # the paper's ten models
 from reeb_scad.model import Model
 
-PAPER = [
-    "torus",
-    "vert_line",
-    "fork_join",
-    "fork",
-    "join",
-    "crown",
-    "4_torus",
-    "flat_line",
-    "kissing_torus",
-    "lattice",
-]
 
-
-@pytest.mark.parametrize("name", PAPER)
+@pytest.mark.parametrize("name", GALLERY)
 def test_paper_models_agree_or_are_explained(name):
     result = compare(reeb_scad.load(MODELS / f"{name}.scad"), "y")
     assert result.ok
@@ -82,19 +67,6 @@ def test_table_lists_every_method():
 
 
 def test_compare_from_the_command_line():
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "reeb_scad",
-            str(MODELS / "kissing_torus.scad"),
-            "--axis",
-            "y",
-            "--compare",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    done = run_cli(MODELS / "kissing_torus.scad", "--axis", "y", "--compare")
     assert done.returncode == 0, done.stderr
     assert "sweep != naive: expected" in done.stdout

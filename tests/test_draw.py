@@ -8,6 +8,7 @@ import sys
 import numpy as np
 import pytest
 from conftest import MODELS
+from conftest import run_cli as run
 
 pytest.importorskip("matplotlib")
 
@@ -150,15 +151,6 @@ def test_figures_command_writes_every_file(tmp_path):
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == ["figure8.png", "figure8.svg", "figure8_steps.txt"]
     assert png_size((tmp_path / "figure8.png").read_bytes())[1] > 1000
-
-
-def run(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "reeb_scad", *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 def test_cli_pictures(tmp_path):

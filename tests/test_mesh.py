@@ -68,20 +68,22 @@ def test_manifold3d_joins_some_edge_contacts():
     assert nx.number_weakly_connected_components(reeb_scad.reeb_graph(three)) == 2
 
 
-@settings(max_examples=150)
-@given(models("integer"), AXIS)
-def test_mesh_equals_cereeberus_with_touching_faces(boxes, axis):
+def _agrees_with_cereeberus(boxes, axis):
     mesh = mesh_boxes(boxes).mesh
     ours, theirs = mesh_reeb_graph(mesh, axis), cereeberus_graph(mesh, axis)
     assert same_graph(ours, theirs), (signature(ours), signature(theirs))
+
+
+@settings(max_examples=150)
+@given(models("integer"), AXIS)
+def test_mesh_equals_cereeberus_with_touching_faces(boxes, axis):
+    _agrees_with_cereeberus(boxes, axis)
 
 
 @settings(max_examples=100)
 @given(models("millesimal"), AXIS)
 def test_mesh_equals_cereeberus_in_general_position(boxes, axis):
-    mesh = mesh_boxes(boxes).mesh
-    ours, theirs = mesh_reeb_graph(mesh, axis), cereeberus_graph(mesh, axis)
-    assert same_graph(ours, theirs), (signature(ours), signature(theirs))
+    _agrees_with_cereeberus(boxes, axis)
 
 
 @settings(max_examples=150)
