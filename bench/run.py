@@ -60,7 +60,7 @@ def available(method: str) -> bool:
 def measure(method: str, family: str, n: int) -> dict:
     """Median of three for runs under 10 s, one run otherwise; seconds and peak MB."""
     runs = []
-    for _ in range(3):
+    for attempt in range(1, 4):
         try:
             done = subprocess.run(
                 [sys.executable, str(HERE / "worker.py"), method, family, str(n)],
@@ -71,7 +71,9 @@ def measure(method: str, family: str, n: int) -> dict:
         except subprocess.TimeoutExpired:
             return {"status": f"timeout ({TIMEOUT:.0f} s)"}
         if done.returncode != 0:
-            return {"status": "failed: " + (done.stderr.strip().splitlines() or ["?"])[-1][:80]}
+            how = f"signal {-done.returncode}" if done.returncode < 0 else f"exit {done.returncode}"
+            last = (done.stderr.strip().splitlines() or [""])[-1][:60]
+            return {"status": f"crashed in run {attempt} ({how}) {last}".strip()}
         runs.append(json.loads(done.stdout.strip().splitlines()[-1]))
         if runs[-1]["seconds"] >= 10:
             break
