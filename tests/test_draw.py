@@ -191,3 +191,21 @@ def test_cli_trace():
     assert lines[5].split()[:4] == ["4", "4", "1", "2"] and "new split" in lines[5]
     assert len(lines) == 2 + 8
     assert run(MODELS / "torus.scad", "--trace", "--method", "mesh").returncode == 2
+
+
+def test_missing_matplotlib_is_a_clean_error(monkeypatch):
+    import builtins
+
+    real_import = builtins.__import__
+
+    def no_matplotlib(name, *args, **kwargs):
+        if name == "matplotlib" or name.startswith("matplotlib."):
+            raise ImportError(name)
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_matplotlib)
+    with pytest.raises(reeb_scad.ReebScadError) as caught:
+        pyplot()
+    assert str(caught.value) == (
+        "reeb-scad: error: drawing needs matplotlib: pip install 'reeb-scad[draw]'"
+    )
