@@ -15,7 +15,10 @@ def pyplot():
     try:
         import matplotlib
     except ImportError:
-        raise ReebScadError("drawing needs matplotlib: pip install 'reeb-scad[draw]'") from None
+        # Not about the input: name the program, as command-line tools do.
+        raise ReebScadError(
+            "drawing needs matplotlib: pip install 'reeb-scad[draw]'", file="reeb-scad"
+        ) from None
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
 
