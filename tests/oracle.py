@@ -15,7 +15,9 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 
-from reeb_scad.graph import RawGraph, build_graph
+from reeb_scad.graph import RawGraph, build_graph, signature
+
+__all__ = ["oracle_graph", "same_graph", "signature"]
 
 AXES = "xyz"
 
@@ -109,8 +111,3 @@ def same_graph(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph) -> bool:
     return nx.is_isomorphic(
         g1, g2, node_match=lambda a, b: a["height"] == b["height"] and a["kind"] == b["kind"]
     )
-
-
-def signature(graph: nx.MultiDiGraph) -> list[tuple[float, str, int, int]]:
-    """Nodes as sorted (height, kind, down, up): a readable comparison key."""
-    return sorted((d["height"], d["kind"], d["down"], d["up"]) for _, d in graph.nodes(data=True))
