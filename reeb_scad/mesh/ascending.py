@@ -122,10 +122,9 @@ def ascending_paths(mesh: TriangleMesh, height: np.ndarray) -> tuple[RawGraph, l
         for e in sorted(ups, key=lambda e: -rank_l[high_l[e]]):
             if e in covered:
                 continue
-            loop = tracer.loop(e, level)
-            covered.update(x for x in loop if low_l[x] == p)
+            wedge = [x for x in tracer.loop(e, level) if low_l[x] == p]  # its edges at p
+            covered.update(wedge)
             # Start up the steepest edge of this loop's wedges at p.
-            wedge = [x for x in ups if x in covered and x in set(loop)]
             start = max(wedge, key=lambda x: rank_l[high_l[x]])
             graph.arcs.append((node(p), node(climb(start))))
     for q in np.nonzero(is_max)[0].tolist():
