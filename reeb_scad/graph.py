@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 
+from reeb_scad.connectivity import UnionFind
+
 KINDS = ("min", "max", "join", "split", "saddle")
 
 
@@ -137,19 +139,13 @@ def contract_flat_arcs(raw: RawGraph) -> RawGraph:
     one critical area, hence one node, and a loop lying inside one level set
     collapses.  Regular nodes are removed later by :func:`build_graph`.
     """
-    parent = list(range(len(raw.heights)))
-
-    def find(v: int) -> int:
-        while parent[v] != v:
-            parent[v] = parent[parent[v]]
-            v = parent[v]
-        return v
-
+    keys = UnionFind()
+    find = keys.find
     for u, v in raw.arcs:
         if raw.heights[u] == raw.heights[v]:
             ru, rv = find(u), find(v)
             if ru != rv:
-                parent[max(ru, rv)] = min(ru, rv)
+                keys.parent[max(ru, rv)] = min(ru, rv)  # the lowest node stands for the area
     merged = RawGraph()
     new_id: dict[int, int] = {}
     for v in range(len(raw.heights)):
