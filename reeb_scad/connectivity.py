@@ -25,17 +25,24 @@ class UnionFind:
 def label_components(n: int, pairs: np.ndarray) -> np.ndarray:
     """Component labels 0..k-1 of ``n`` items joined by ``pairs`` (k, 2), with numpy.
 
-    Minimum-label propagation with pointer jumping; converges in a few rounds
-    on the small-diameter graphs it is used for (fans, grids of cells).
+    Each round hooks the larger of two roots joined by a pair onto the
+    smaller, then jumps pointers until every item points at its root; pairs
+    already inside one component are dropped.  A few rounds even on long
+    chains (boundary loops), since hooking merges whole trees at once.
     """
     labels = np.arange(n)
     if len(pairs):
         a, b = pairs[:, 0], pairs[:, 1]
         while True:
-            low = np.minimum(labels[a], labels[b])
-            if ((labels[a] == low) & (labels[b] == low)).all():
+            la, lb = labels[a], labels[b]
+            apart = la != lb
+            if not apart.any():
                 break
-            np.minimum.at(labels, a, low)
-            np.minimum.at(labels, b, low)
-            labels = labels[labels]
+            a, b, la, lb = a[apart], b[apart], la[apart], lb[apart]
+            np.minimum.at(labels, np.maximum(la, lb), np.minimum(la, lb))
+            while True:
+                jumped = labels[labels]
+                if (jumped == labels).all():
+                    break
+                labels = jumped
     return np.unique(labels, return_inverse=True)[1]
