@@ -74,7 +74,12 @@ def reeb_graph(
         graph = mesh_reeb_graph(mesh_boxes(model.boxes).mesh, axis_index, raw=raw)
         graph.graph["warnings"] = []
         return graph
-    if method == "sweep":
+    if method == "sweep" and domain == "surface":
+        from reeb_scad.sweep.surface import sweep_surface
+
+        raw = sweep_surface(model.boxes, axis_index, progress=progress)
+        warnings = _thin_contact_warnings(model, axis_index)
+    elif method == "sweep":
         from reeb_scad.sweep.solid import sweep_solid
 
         result = sweep_solid(model.boxes, axis_index, progress=progress)
@@ -91,7 +96,7 @@ def reeb_graph(
     return graph
 
 
-SUPPORTED = {("sweep", "solid"), ("naive", "solid"), ("mesh", "surface")}
+SUPPORTED = {("sweep", "solid"), ("sweep", "surface"), ("naive", "solid"), ("mesh", "surface")}
 
 
 def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.MultiDiGraph:
@@ -121,6 +126,18 @@ def _axis_index(axis: str | int) -> int:
     if axis in (0, 1, 2):
         return int(axis)
     raise ValueError(f"axis must be one of x, y, z, not {axis!r}")
+
+
+def _thin_contact_warnings(model: Model, axis: int) -> list[Diagnostic]:
+    """The edge and corner contacts the solid sweep warns about (only run when there are any)."""
+    from reeb_scad.contacts import touching_pairs
+    from reeb_scad.sweep.solid import sweep_solid
+
+    _, dims = touching_pairs(model.boxes)
+    if not (dims < 2).any():
+        return []
+    weak = sweep_solid(model.boxes, axis).weak_contacts
+    return [_contact_warning(model, c, axis) for c in weak]
 
 
 def _contact_warning(model: Model, contact, axis: int) -> Diagnostic:
