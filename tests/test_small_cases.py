@@ -58,6 +58,10 @@ EXPECTED = {
         1,
     ),
     "edge_contact": ("z", [(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+    "cup": ("z", [(0, MIN, 0, 1), (1, SPLIT, 1, 2), (2, MAX, 1, 0), (4, MAX, 1, 0)], 0, 1),
+    "nested_frames": ("z", [(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+    "ring_two_layers": ("z", [(0, MIN, 0, 1), (2, MAX, 1, 0)], 0, 1),
+    "corner_ring": ("z", [(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
 }
 
 

@@ -1,0 +1,220 @@
+"""The surface sweep: hand-worked cases, the 3D grid oracle, and two peers.
+
+Every hand-worked case is checked against the sweep and the oracle (so the
+oracle is tested too), and beside the solid graph it differs from.  Random
+models with touching faces, stacks, ties and edge or corner contacts are
+compared with the oracle; models without edge or corner contacts (where the
+manifold3d mesh is the same surface) with the mesh method and with
+cereeberus' exact graph on that mesh.
+"""
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from oracle import same_graph, signature
+from peers import cereeberus_graph
+from strategies import exact_boxes, models, to_array
+from surface_oracle import surface_oracle_graph
+
+import reeb_scad
+from reeb_scad.contacts import touching_pairs
+from reeb_scad.graph import component_count, loop_count
+from reeb_scad.mesh.meshing import mesh_boxes
+from reeb_scad.sections import find_hole
+from reeb_scad.sweep.surface import level_structure
+
+MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
+AXIS = st.integers(0, 2)
+
+# model file (axis z) -> surface graph, solid graph; each as
+# (nodes as (height, kind, down, up), loops, components), worked out by hand.
+HAND = {
+    "frame_flat": (
+        ([(0, MIN, 0, 2), (1, MAX, 2, 0)], 1, 1),
+        ([(0, MIN, 0, 1), (1, MAX, 1, 0)], 0, 1),
+    ),
+    "frame_upright": (
+        ([(0, MIN, 0, 1), (1, SPLIT, 1, 2), (2, JOIN, 2, 1), (3, MAX, 1, 0)], 1, 1),
+        ([(0, MIN, 0, 1), (1, SPLIT, 1, 2), (2, JOIN, 2, 1), (3, MAX, 1, 0)], 1, 1),
+    ),
+    # The floor's top, inside the walls, is a second minimum of the surface;
+    # the outer wall runs from the bottom to the rim untouched.
+    "cup": (
+        ([(0, MIN, 0, 1), (1, MIN, 0, 2), (2, MAX, 1, 0), (4, MAX, 2, 0)], 0, 1),
+        ([(0, MIN, 0, 1), (1, SPLIT, 1, 2), (2, MAX, 1, 0), (4, MAX, 1, 0)], 0, 1),
+    ),
+    "nested_frames": (
+        ([(0, MIN, 0, 2)] * 2 + [(1, MAX, 2, 0)] * 2, 2, 2),
+        ([(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+    ),
+    # At z=1 the inner wall below and the inner wall above both meet the
+    # exposed ring of faces: one level component, one loop in, one out.
+    "ring_two_layers": (
+        ([(0, MIN, 0, 2), (2, MAX, 2, 0)], 1, 1),
+        ([(0, MIN, 0, 1), (2, MAX, 1, 0)], 0, 1),
+    ),
+    "stair_ring": (
+        ([(0, MIN, 0, 1)] * 2 + [(1, SADDLE, 2, 2)] + [(2, MAX, 1, 0)] * 2, 0, 1),
+        ([(0, MIN, 0, 1)] * 2 + [(1, SADDLE, 2, 2)] + [(2, MAX, 1, 0)] * 2, 0, 1),
+    ),
+    # Corner contacts do not close the ring: one loop around the C, one
+    # around the fourth bar (not a figure eight, not a hole).
+    "corner_ring": (
+        ([(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+        ([(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+    ),
+    "edge_contact": (
+        ([(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+        ([(0, MIN, 0, 1)] * 2 + [(1, MAX, 1, 0)] * 2, 0, 2),
+    ),
+}
+
+
+def _expected(nodes):
+    return sorted((float(h), kind, down, up) for h, kind, down, up in nodes)
+
+
+@pytest.mark.parametrize("name", sorted(HAND))
+def test_hand_worked_surface_graphs(name, models_dir):
+    model = reeb_scad.load(models_dir / f"{name}.scad")
+    for domain, (nodes, loops, parts) in zip(("surface", "solid"), HAND[name]):
+        graph = reeb_scad.reeb_graph(model, "z", domain=domain)
+        assert signature(graph) == _expected(nodes), domain
+        assert (loop_count(graph), component_count(graph)) == (loops, parts), domain
+    oracle = surface_oracle_graph(model.boxes, 2)
+    assert signature(oracle) == _expected(HAND[name][0][0])
+
+
+def test_surface_differs_from_solid_exactly_as_worked_out(models_dir):
+    """Where the hand-worked graphs differ, a cross-section has a hole."""
+    for name, (surface, solid) in HAND.items():
+        boxes = reeb_scad.load(models_dir / f"{name}.scad").boxes
+        assert (surface != solid) == (find_hole(boxes, 2) is not None), name
+
+
+@pytest.mark.parametrize(
+    "name", ["torus", "kissing_torus", "lattice", "4_torus", "crown", "fork_join"]
+)
+def test_paper_models_surface_equals_mesh(name, models_dir):
+    model = reeb_scad.load(models_dir / f"{name}.scad")
+    surface = reeb_scad.reeb_graph(model, "y", domain="surface")
+    assert same_graph(surface, surface_oracle_graph(model.boxes, 1))
+    assert same_graph(surface, reeb_scad.reeb_graph(model, "y", method="mesh"))
+
+
+def _agrees_with_oracle(boxes, axis):
+    ours = reeb_scad.reeb_graph(boxes, axis, domain="surface")
+    theirs = surface_oracle_graph(boxes, axis)
+    assert same_graph(ours, theirs), (signature(ours), signature(theirs))
+
+
+@settings(max_examples=300)
+@given(models("integer"), AXIS)
+def test_integer_models_match_surface_oracle(boxes, axis):
+    _agrees_with_oracle(boxes, axis)
+
+
+@settings(max_examples=300)
+@given(models("half"), AXIS)
+def test_half_models_match_surface_oracle(boxes, axis):
+    _agrees_with_oracle(boxes, axis)
+
+
+@settings(max_examples=300)
+@given(models("millesimal"), AXIS)
+def test_millesimal_models_match_surface_oracle(boxes, axis):
+    _agrees_with_oracle(boxes, axis)
+
+
+@settings(max_examples=60)
+@given(exact_boxes(max_boxes=14).map(to_array), AXIS)
+def test_larger_models_match_surface_oracle(boxes, axis):
+    _agrees_with_oracle(boxes, axis)
+
+
+def _no_thin_contacts(boxes) -> bool:
+    _, dims = touching_pairs(boxes)
+    return not (dims < 2).any()
+
+
+def _agrees_with_peers(boxes, axis):
+    ours = reeb_scad.reeb_graph(boxes, axis, domain="surface")
+    mesh = mesh_boxes(boxes).mesh
+    for peer in (reeb_scad.reeb_graph(boxes, axis, method="mesh"), cereeberus_graph(mesh, axis)):
+        assert same_graph(ours, peer), (signature(ours), signature(peer))
+
+
+@settings(max_examples=150)
+@given(models("integer"), AXIS)
+def test_integer_models_match_mesh_and_cereeberus(boxes, axis):
+    assume(_no_thin_contacts(boxes))
+    _agrees_with_peers(boxes, axis)
+
+
+@settings(max_examples=100)
+@given(models("half"), AXIS)
+def test_half_models_match_mesh_and_cereeberus(boxes, axis):
+    assume(_no_thin_contacts(boxes))
+    _agrees_with_peers(boxes, axis)
+
+
+@settings(max_examples=100)
+@given(models("millesimal"), AXIS)
+def test_millesimal_models_match_mesh_and_cereeberus(boxes, axis):
+    """Many distinct coordinates, scaled to integers first.
+
+    manifold3d's tolerance is relative to the model: on a bar 0.001 thick and
+    0.5 long, two cubes inside it come out as a second part.
+    """
+    assume(_no_thin_contacts(boxes))
+    _agrees_with_peers(boxes * 1000, axis)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_hundreds_of_boxes_match_mesh(seed):
+    """Many events per loop: keys carried across hundreds of heights."""
+    rng = np.random.default_rng(seed)
+    lo = rng.integers(0, 48, (300, 3)) / 4
+    boxes = np.stack([lo, lo + rng.integers(1, 12, (300, 3)) / 4], axis=1)
+    while not _no_thin_contacts(boxes):  # drop a box of each edge or corner contact
+        pairs, dims = touching_pairs(boxes)
+        boxes = np.delete(boxes, np.unique(pairs[dims < 2, 1]), axis=0)
+    assert len(boxes) > 100
+    surface = reeb_scad.reeb_graph(boxes, seed % 3, domain="surface")
+    mesh = reeb_scad.reeb_graph(boxes, seed % 3, method="mesh")
+    assert same_graph(surface, mesh)
+
+
+@settings(max_examples=150)
+@given(models("integer"), AXIS)
+def test_surface_equals_solid_without_holes(boxes, axis):
+    assume(find_hole(boxes, axis) is None)
+    assert same_graph(
+        reeb_scad.reeb_graph(boxes, axis, domain="surface"), reeb_scad.reeb_graph(boxes, axis)
+    )
+
+
+def test_level_structure_of_a_frame_over_a_plate():
+    """Below: a 3x3 plate; above: a frame on it.
+
+    The outer wall passes (one loop in, one out); the plate's top showing
+    through the hole is a level component with only the frame's inner loop.
+    """
+    plate = np.array([[[0, 0], [3, 3]]], float)
+    frame = np.array(
+        [[[0, 0], [3, 1]], [[0, 2], [3, 3]], [[0, 1], [1, 2]], [[2, 1], [3, 2]]], float
+    )
+    below, above, components = level_structure(plate, frame)
+    assert below == [(0.0, 0.0, 4)]
+    assert sorted(above) == [(0.0, 0.0, 4), (1.0, 1.0, 0b1011)]
+    assert sorted((len(d), len(u)) for d, u, _ in components) == [(0, 1), (1, 1)]
+
+
+def test_corner_touching_rectangles_are_two_loops():
+    pair = np.array([[[0, 0], [1, 1]], [[1, 1], [2, 2]]], float)
+    below, above, components = level_structure(np.empty((0, 2, 2)), pair)
+    assert below == []
+    # At (1, 1) the two loops are told apart by the cell each bounds.
+    assert sorted(above) == [(0.0, 0.0, 4), (1.0, 1.0, 4)]
+    assert sorted((len(d), len(u)) for d, u, _ in components) == [(0, 1), (0, 1)]
