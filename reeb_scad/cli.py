@@ -20,6 +20,8 @@ examples:
   reeb-scad models/torus.scad --axis y     height along y, as in the paper
   reeb-scad model.scad --json g.json --graphml g.graphml
   reeb-scad model.scad --method naive      the paper's Algorithm 1, for comparison
+  reeb-scad models/cup.scad --domain surface
+                                           the boundary surface's graph, from the boxes
   reeb-scad model.scad --method mesh       mesh with manifold3d, then ascending paths
   reeb-scad models/lattice.scad --axis y --method mesh --raw
                                            the tie-broken mesh graph (extra saddles)
@@ -76,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--domain",
         choices=api.DOMAINS,
         help="solid: level sets are cross-sections of the solid (default for sweep and "
-        "naive); surface: level sets are the boundary curves (the mesh method's)",
+        "naive); surface: level sets are their boundary curves, as mesh methods compute "
+        "(sweep and mesh)",
     )
     parser.add_argument(
         "--raw",

@@ -59,6 +59,9 @@ def compare(model: Model, axis: str | int = "z") -> Comparison:
     axis_index = AXES.index(axis) if isinstance(axis, str) else int(axis)
     runs = {
         "sweep": _run("sweep", "solid", lambda: api.reeb_graph(model, axis_index)),
+        "surface sweep": _run(
+            "surface sweep", "surface", lambda: api.reeb_graph(model, axis_index, "surface")
+        ),
         "mesh": _run("mesh", "surface", lambda: api.reeb_graph(model, axis_index, method="mesh")),
         "mesh --raw": _run(
             "mesh --raw",
@@ -73,16 +76,19 @@ def compare(model: Model, axis: str | int = "z") -> Comparison:
         )
     else:
         runs["naive"] = Run("naive", "solid", None, note=f"skipped: O(n^3), n > {NAIVE_LIMIT}")
-    order = ["sweep", "naive", "mesh", "mesh --raw"]
+    order = ["sweep", "naive", "surface sweep", "mesh", "mesh --raw"]
     result = Comparison([runs[k] for k in order])
-    sweep, naive, mesh = runs["sweep"].graph, runs["naive"].graph, runs["mesh"].graph
-    if naive is not None:
-        agree = equivalent(sweep, naive)
+    graphs = {k: run.graph for k, run in runs.items()}
+    if graphs["naive"] is not None:
+        agree = equivalent(graphs["sweep"], graphs["naive"])
         reason = "" if agree else _naive_reason(model, axis_index)
         result.verdicts.append(Verdict("sweep", "naive", agree, reason))
-    agree = equivalent(sweep, mesh)
-    reason = "" if agree else _domain_reason(model, axis_index) or _contact_reason(model)
-    result.verdicts.append(Verdict("sweep", "mesh", agree, reason))
+    agree = equivalent(graphs["sweep"], graphs["surface sweep"])
+    reason = "" if agree else _domain_reason(model, axis_index)
+    result.verdicts.append(Verdict("sweep", "surface sweep", agree, reason))
+    agree = equivalent(graphs["surface sweep"], graphs["mesh"])
+    reason = "" if agree else _contact_reason(model)
+    result.verdicts.append(Verdict("surface sweep", "mesh", agree, reason))
     return result
 
 
@@ -121,7 +127,7 @@ def _domain_reason(model: Model, axis: int) -> str:
         f"solid vs surface: the cross-section at {number(hole.low)} < {AXES[axis]} < "
         f"{number(hole.high)} has a hole (around {u}={number(hole.point[0])}, "
         f"{v}={number(hole.point[1])}); its rim is a second boundary loop, so the surface "
-        "graph has a loop there that the solid graph has not"
+        "graph has an arc there that the solid graph has not"
     )
 
 

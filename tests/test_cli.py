@@ -272,3 +272,18 @@ def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path):
     assert cli.main([str(path), "--json", str(tmp_path / "g.json")]) == 0
     err = capsys.readouterr().err.splitlines()
     assert err == [f"reeb-scad: sweep {p}% ({d} of 101 heights)" for p, d in ((49, 50), (99, 100))]
+
+
+def test_surface_domain_of_the_sweep(models_dir):
+    done = run(models_dir / "frame_flat.scad", "--domain", "surface", "--json", "-")
+    assert done.returncode == 0, done.stderr
+    data = json.loads(done.stdout)
+    assert (data["graph"]["domain"], data["graph"]["method"]) == ("surface", "sweep")
+    assert [(n["kind"], n["down"], n["up"]) for n in data["nodes"]] == [
+        ("min", 0, 2),
+        ("max", 2, 0),
+    ]
+    text = run(models_dir / "cup.scad", "--domain", "surface").stdout
+    assert "(surface, method sweep)" in text and "2 min, 2 max" in text
+    assert run(models_dir / "cup.scad", "--domain", "surface", "--method", "naive").returncode == 2
+    assert run(models_dir / "cup.scad", "--domain", "surface", "--trace").returncode == 2

@@ -15,7 +15,8 @@ def test_paper_models_agree_or_are_explained(name):
     result = compare(reeb_scad.load(MODELS / f"{name}.scad"), "y")
     assert result.ok
     verdicts = {(v.first, v.second): v for v in result.verdicts}
-    assert verdicts["sweep", "mesh"].agree  # no paper model has a cross-section with a hole
+    assert verdicts["sweep", "surface sweep"].agree  # no paper model has a slab with a hole
+    assert verdicts["surface sweep", "mesh"].agree
     assert verdicts["sweep", "naive"].agree == (name != "kissing_torus")
 
 
@@ -27,11 +28,22 @@ def test_kissing_torus_names_the_face_to_face_contact():
 
 def test_flat_frame_names_the_slab_with_a_hole():
     result = compare(reeb_scad.load(MODELS / "frame_flat.scad"), "z")
-    (mesh,) = [v for v in result.verdicts if v.second == "mesh"]
-    assert not mesh.agree
-    assert "the cross-section at 0 < z < 1 has a hole (around x=1.5, y=1.5)" in mesh.reason
+    verdicts = {(v.first, v.second): v for v in result.verdicts}
+    solid_surface = verdicts["sweep", "surface sweep"]
+    assert not solid_surface.agree and verdicts["surface sweep", "mesh"].agree
+    assert "the cross-section at 0 < z < 1 has a hole (around x=1.5, y=1.5)" in (
+        solid_surface.reason
+    )
     text = format_comparison(result)
-    assert "sweep != mesh: expected, solid vs surface" in text
+    assert "sweep != surface sweep: expected, solid vs surface" in text
+    assert "surface sweep = mesh: agree" in text
+
+
+def test_cup_differs_from_its_solid_graph_by_its_hollow():
+    result = compare(reeb_scad.load(MODELS / "cup.scad"), "z")
+    verdicts = {(v.first, v.second): v for v in result.verdicts}
+    assert "the cross-section at 1 < z < 2 has a hole" in verdicts["sweep", "surface sweep"].reason
+    assert verdicts["surface sweep", "mesh"].agree and result.ok
 
 
 def test_thin_contacts_explain_a_mesh_difference():
@@ -39,8 +51,10 @@ def test_thin_contacts_explain_a_mesh_difference():
         [[[4, 0, 1], [5, 1, 2]], [[4, 1, 0], [6, 2, 1]], [[5, 0, 0], [6, 1, 1]]], float
     )
     result = compare(Model(three), "x")
-    (mesh,) = [v for v in result.verdicts if v.second == "mesh"]
+    verdicts = {(v.first, v.second): v for v in result.verdicts}
+    mesh = verdicts["surface sweep", "mesh"]
     assert not mesh.agree and "touch only at an edge or corner" in mesh.reason and result.ok
+    assert verdicts["sweep", "surface sweep"].agree
 
 
 def test_table_lists_every_method():
@@ -62,8 +76,10 @@ def test_table_lists_every_method():
         "time",
     ]
     assert lines[2].split()[:10] == ["sweep", "solid", "10", "3", "3", "2", "2", "0", "10", "1"]
-    assert lines[5].split()[:3] == ["mesh", "--raw", "surface"]
-    assert "sweep = naive: agree" in text and "sweep = mesh: agree" in text
+    assert lines[4].split()[:4] == ["surface", "sweep", "surface", "10"]
+    assert lines[6].split()[:3] == ["mesh", "--raw", "surface"]
+    for agreement in ("sweep = naive", "sweep = surface sweep", "surface sweep = mesh"):
+        assert f"{agreement}: agree" in text
 
 
 def test_compare_from_the_command_line():
