@@ -121,3 +121,8 @@ for _code in range(16):
     elif _code in (0b0101, 0b1010):
         _CORNER_MASKS[_code] = [1 << c for c in range(4) if _inside[c]]
 CORNER_MASKS = _CORNER_MASKS
+
+# The same as an array: the mask of each loop label at each arrangement, 0 if none.
+CORNER_TABLE = np.zeros((16, 2), np.int64)
+for _code, _masks in CORNER_MASKS.items():
+    CORNER_TABLE[_code, : len(_masks)] = _masks

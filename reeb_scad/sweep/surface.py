@@ -31,7 +31,7 @@ import numpy as np
 from reeb_scad.connectivity import label_components
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
-from reeb_scad.sweep.fans import CORNER_MASKS, FAN_TABLE, LAYER_TABLE
+from reeb_scad.sweep.fans import CORNER_TABLE, FAN_TABLE, LAYER_TABLE
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
 
@@ -72,6 +72,39 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
         p[plane[0]], p[plane[1]], p[axis] = x, y, t
         return (p[0], p[1], p[2])
 
+    # Events are gathered until their groups fill an atlas; then the level
+    # structures of all those groups are computed together and the arcs
+    # made, event by event.
+    events: list[tuple[float, int | None, int]] = []  # (height, lone box, group index)
+    groups: list[tuple[np.ndarray, np.ndarray]] = []
+    work = 0
+
+    def flush() -> None:
+        structures = level_structures(groups)
+        for t, seed, index in events:
+            if seed is not None:  # a box on its own: a rectangle's loop starts or ends
+                x, y = corner[seed]
+                key = (x, y, NE_MASK)
+                c = rects[seed].mean(axis=0)
+                node = raw.add_node(t, point(float(c[0]), float(c[1]), t))
+                if low[seed] == t:
+                    live[key] = node
+                else:
+                    raw.arcs.append((live.pop(key), node))
+                continue
+            below_keys, above_keys, components = structures[index]
+            leaving = [live.pop(key) for key in below_keys]
+            for below, above, (x, y) in components:
+                if len(below) == 1 and len(above) == 1:
+                    live[above_keys[above[0]]] = leaving[below[0]]
+                    continue
+                node = raw.add_node(t, point(x, y, t))
+                raw.arcs.extend((leaving[b], node) for b in below)
+                for a in above:
+                    live[above_keys[a]] = node
+        events.clear()
+        groups.clear()
+
     for level, t in enumerate(heights):
         if progress is not None and level % PROGRESS_EVERY == 0:
             progress(level, len(heights))
@@ -85,30 +118,18 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
                     if seen[other] != level and low[other] <= t <= high[other]:
                         seen[other] = level
                         group.append(other)
-            if len(group) == 1:  # a box on its own: a rectangle's loop starts or ends
-                x, y = corner[seed]
-                key = (x, y, NE_MASK)
-                c = rects[seed].mean(axis=0)
-                node = raw.add_node(t, point(float(c[0]), float(c[1]), t))
-                if low[seed] == t:
-                    live[key] = node
-                else:
-                    raw.arcs.append((live.pop(key), node))
+            if len(group) == 1:
+                events.append((t, seed, -1))
                 continue
             members = np.array(group)
             g_low, g_high = low_a[members], high_a[members]
-            below_keys, above_keys, components = level_structure(
-                rects[members[g_low < t]], rects[members[g_high > t]]
-            )
-            leaving = [live.pop(key) for key in below_keys]
-            for below, above, (x, y) in components:
-                if len(below) == 1 and len(above) == 1:
-                    live[above_keys[above[0]]] = leaving[below[0]]
-                    continue
-                node = raw.add_node(t, point(x, y, t))
-                raw.arcs.extend((leaving[b], node) for b in below)
-                for a in above:
-                    live[above_keys[a]] = node
+            groups.append((rects[members[g_low < t]], rects[members[g_high > t]]))
+            events.append((t, None, len(groups) - 1))
+            work += (2 * len(group) + 2) ** 2
+        if work > ATLAS_CELLS:
+            flush()
+            work = 0
+    flush()
     if live:
         raise AssertionError(f"{len(live)} loops never ended")
     return raw
@@ -133,11 +154,72 @@ def level_structure(below: np.ndarray, above: np.ndarray):
     loop, and per level component the indices of its loops below, of its loops
     above, and a point of it in the plane.
     """
-    both = np.concatenate([below, above])
-    xs, ys = np.unique(both[:, :, 0]), np.unique(both[:, :, 1])
-    nx_, ny_ = len(xs) + 1, len(ys) + 1  # cells, with an empty border
-    a = _cells(below, xs, ys, nx_, ny_)
-    b = _cells(above, xs, ys, nx_, ny_)
+    return level_structures([(below, above)])[0]
+
+
+def level_structures(groups: list[tuple[np.ndarray, np.ndarray]]) -> list:
+    """:func:`level_structure` of many groups, computed together in chunks."""
+    results: list = [None] * len(groups)
+    # Each group's cells form a block of rows of one array (an atlas) as wide
+    # as its widest group: sort by width so that blocks of similar width share.
+    width = [len(b) + len(a) for b, a in groups]
+    order = sorted(range(len(groups)), key=width.__getitem__)
+    chunk: list[int] = []
+    rows = 0
+    for index in order:
+        need = 2 * width[index] + 2
+        if chunk and (rows + need) * (2 * width[index] + 2) > ATLAS_CELLS:
+            _atlas(groups, chunk, results)
+            chunk, rows = [], 0
+        chunk.append(index)
+        rows += need
+    if chunk:
+        _atlas(groups, chunk, results)
+    return results
+
+
+ATLAS_CELLS = 2_000_000  # cells per atlas (about 60 MB of work arrays)
+
+
+def _ranks(values: np.ndarray, group: np.ndarray, count: int):
+    """Distinct values per group: (sorted values, first index per group, rank of each value)."""
+    order = np.lexsort((values, group))
+    v, g = values[order], group[order]
+    new = np.r_[True, (v[1:] != v[:-1]) | (g[1:] != g[:-1])]
+    uid = np.empty(len(values), np.int64)
+    uid[order] = np.cumsum(new) - 1
+    distinct = v[new]
+    first = np.searchsorted(g[new], np.arange(count + 1))
+    return distinct, first, uid - first[group]
+
+
+def _atlas(groups, chunk: list[int], results: list) -> None:
+    """Level structures of the groups in ``chunk``, stacked as blocks of rows."""
+    count = len(chunk)
+    below = [groups[i][0] for i in chunk]
+    above = [groups[i][1] for i in chunk]
+    rects = np.concatenate(below + above)
+    side = np.concatenate(
+        [np.zeros(sum(map(len, below)), bool), np.ones(sum(map(len, above)), bool)]
+    )
+    owner = np.concatenate(
+        [
+            np.repeat(np.arange(count), [len(r) for r in below]),
+            np.repeat(np.arange(count), [len(r) for r in above]),
+        ]
+    )
+    coord_owner = np.repeat(owner, 2)
+    xs, x_first, x_rank = _ranks(rects[:, :, 0].ravel(), coord_owner, count)
+    ys, y_first, y_rank = _ranks(rects[:, :, 1].ravel(), coord_owner, count)
+    n_x, n_y = np.diff(x_first), np.diff(y_first)
+    block = n_x + 1  # rows of cells per group, with an empty border
+    row0 = np.r_[0, np.cumsum(block)[:-1]]
+    nx_, ny_ = int(block.sum()), int(n_y.max()) + 1
+
+    i0, i1 = (row0[owner] + x_rank.reshape(-1, 2)[:, k] + 1 for k in (0, 1))
+    j0, j1 = (y_rank.reshape(-1, 2)[:, k] + 1 for k in (0, 1))
+    a = _cells(i0[~side], i1[~side], j0[~side], j1[~side], nx_, ny_)
+    b = _cells(i0[side], i1[side], j0[side], j1[side], nx_, ny_)
 
     # Face numbering: horizontal faces (cells), then walls on lines of
     # constant x and of constant y, below t and above t.
@@ -150,9 +232,12 @@ def level_structure(below: np.ndarray, above: np.ndarray):
     code_a = a[:-1, :-1] | a[1:, :-1] << 1 | a[1:, 1:] << 2 | a[:-1, 1:] << 3
     code_b = b[:-1, :-1] | b[1:, :-1] << 1 | b[1:, 1:] << 2 | b[:-1, 1:] << 3
     busy = (code_a != code_b) | ((code_a != 0) & (code_a != 15))
-    vp, vq = np.nonzero(busy)
+    vp, vq = np.nonzero(busy)  # vertices between blocks or past a block's width are idle
     code_a, code_b = code_a[vp, vq], code_b[vp, vq]
     m = len(vp)
+    vertex_group = np.searchsorted(row0, vp, side="right") - 1
+    x = xs[x_first[vertex_group] + vp - row0[vertex_group]]
+    y = ys[y_first[vertex_group] + vq]
 
     cell = vp * ny_ + vq
     wall_v = vp * ny_ + vq  # the wall south of the vertex on its line of constant x
@@ -172,49 +257,36 @@ def level_structure(below: np.ndarray, above: np.ndarray):
     fans = FAN_TABLE[code_a | code_b << 4].astype(np.int64)
     level_label = _components(total + 8 * m, slots, total + 8 * vertex[:, None] + fans, fans >= 0)
 
-    results = []
+    sides = []
     for code, walls in ((code_a, slots[:, 4:8]), (code_b, slots[:, 8:12])):
         layer = LAYER_TABLE[code].astype(np.int64)
         loop_label = _components(
             total + 2 * m, walls, total + 2 * vertex[:, None] + layer, layer >= 0
         )
-        results.append(_loops(code, walls, layer, loop_label, level_label, xs[vp], ys[vq]))
-    (below_keys, below_level), (above_keys, above_level) = results
+        sides.append(_loops(code, walls, layer, loop_label, level_label, x, y, vertex_group))
 
-    count = 1 + max(below_level.max(initial=-1), above_level.max(initial=-1))
-    components = [([], [], None) for _ in range(count)]
-    for side, level_of in ((0, below_level), (1, above_level)):
-        for loop, comp in enumerate(level_of.tolist()):
-            components[comp][side].append(loop)
-    components = [
-        (down, up, _first_point(down, up, below_keys, above_keys))
-        for down, up, _ in components
-        if down or up
-    ]
-    return below_keys, above_keys, components
+    keys: list[list[list]] = [[[], []] for _ in range(count)]
+    comps: list[dict] = [{} for _ in range(count)]
+    for s, (loop_keys, loop_level, loop_group) in enumerate(sides):
+        for key, comp, g in zip(loop_keys, loop_level.tolist(), loop_group.tolist()):
+            entry = comps[g].setdefault(comp, ([], [], key[:2]))
+            entry[s].append(len(keys[g][s]))
+            keys[g][s].append(key)
+    for g, index in enumerate(chunk):
+        results[index] = (keys[g][0], keys[g][1], list(comps[g].values()))
 
 
-def _first_point(down, up, below_keys, above_keys):
-    key = below_keys[down[0]] if down else above_keys[up[0]]
-    return key[0], key[1]
-
-
-def _cells(rects: np.ndarray, xs: np.ndarray, ys: np.ndarray, nx_: int, ny_: int) -> np.ndarray:
-    """Which cells (with an empty border) the rectangles cover, as uint8."""
+def _cells(i0, i1, j0, j1, nx_: int, ny_: int) -> np.ndarray:
+    """Which cells the rectangles (given by cell ranges) cover, as uint8."""
     diff = np.zeros((nx_ + 1, ny_ + 1), np.int32)
-    if len(rects):
-        i0 = np.searchsorted(xs, rects[:, 0, 0]) + 1
-        i1 = np.searchsorted(xs, rects[:, 1, 0]) + 1
-        j0 = np.searchsorted(ys, rects[:, 0, 1]) + 1
-        j1 = np.searchsorted(ys, rects[:, 1, 1]) + 1
-        np.add.at(diff, (i0, j0), 1)
-        np.add.at(diff, (i1, j0), -1)
-        np.add.at(diff, (i0, j1), -1)
-        np.add.at(diff, (i1, j1), 1)
+    np.add.at(diff, (i0, j0), 1)
+    np.add.at(diff, (i1, j0), -1)
+    np.add.at(diff, (i0, j1), -1)
+    np.add.at(diff, (i1, j1), 1)
     return (diff.cumsum(0).cumsum(1)[:nx_, :ny_] > 0).astype(np.uint8)
 
 
-def _components(size: int, faces: np.ndarray, joints: np.ndarray, keep: np.ndarray) -> dict:
+def _components(size: int, faces: np.ndarray, joints: np.ndarray, keep: np.ndarray):
     """Component label of each face joined to the joints it meets, as an array over ids."""
     pairs = np.stack([faces[keep], joints[keep]], axis=1)
     ids, inverse = np.unique(pairs, return_inverse=True)
@@ -224,22 +296,22 @@ def _components(size: int, faces: np.ndarray, joints: np.ndarray, keep: np.ndarr
     return lookup
 
 
-def _loops(code, walls, layer, loop_label, level_label, x, y):
-    """Each loop's key (lowest corner, cells bounded there) and its level component."""
+def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group):
+    """Each loop's key (lowest corner, cells bounded there), level component and group."""
     rows, labels, masks = [], [], []
+    corner = CORNER_TABLE[code]
     for label in (0, 1):
         with_label = layer == label
-        has = with_label.any(axis=1) & np.isin(code, list(CORNER_MASKS))
+        has = with_label.any(axis=1) & (corner[:, label] > 0)
         slot = with_label[has].argmax(axis=1)
         rows.append(np.nonzero(has)[0])
         labels.append(walls[has, slot])
-        masks.append(np.array([CORNER_MASKS[c][label] for c in code[has].tolist()], np.int64))
+        masks.append(corner[has, label])
     rows, wall, mask = np.concatenate(rows), np.concatenate(labels), np.concatenate(masks)
-    loop = loop_label[wall]
-    if len(loop) == 0:
-        return [], np.empty(0, np.int64)
-    _, loop = np.unique(loop, return_inverse=True)
+    if len(wall) == 0:
+        return [], np.empty(0, np.int64), np.empty(0, np.int64)
+    _, loop = np.unique(loop_label[wall], return_inverse=True)
     order = np.lexsort((mask, y[rows], x[rows], loop))
     first = order[np.r_[True, loop[order][1:] != loop[order][:-1]]]
     keys = list(zip(x[rows[first]].tolist(), y[rows[first]].tolist(), mask[first].tolist()))
-    return keys, level_label[wall[first]]
+    return keys, level_label[wall[first]], vertex_group[rows[first]]
