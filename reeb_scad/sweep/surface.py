@@ -255,14 +255,12 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
 
     vertex = np.arange(m)
     fans = FAN_TABLE[code_a | code_b << 4].astype(np.int64)
-    level_label = _components(total + 8 * m, slots, total + 8 * vertex[:, None] + fans, fans >= 0)
+    level_label = _Labels(slots, total + 8 * vertex[:, None] + fans, fans >= 0)
 
     sides = []
     for code, walls in ((code_a, slots[:, 4:8]), (code_b, slots[:, 8:12])):
         layer = LAYER_TABLE[code].astype(np.int64)
-        loop_label = _components(
-            total + 2 * m, walls, total + 2 * vertex[:, None] + layer, layer >= 0
-        )
+        loop_label = _Labels(walls, total + 2 * vertex[:, None] + layer, layer >= 0)
         sides.append(_loops(code, walls, layer, loop_label, level_label, x, y, vertex_group))
 
     keys: list[list[list]] = [[[], []] for _ in range(count)]
@@ -286,14 +284,16 @@ def _cells(i0, i1, j0, j1, nx_: int, ny_: int) -> np.ndarray:
     return (diff.cumsum(0).cumsum(1)[:nx_, :ny_] > 0).astype(np.uint8)
 
 
-def _components(size: int, faces: np.ndarray, joints: np.ndarray, keep: np.ndarray):
-    """Component label of each face joined to the joints it meets, as an array over ids."""
-    pairs = np.stack([faces[keep], joints[keep]], axis=1)
-    ids, inverse = np.unique(pairs, return_inverse=True)
-    labels = label_components(len(ids), inverse.reshape(-1, 2))
-    lookup = np.full(size, -1, np.int64)
-    lookup[ids] = labels
-    return lookup
+class _Labels:
+    """Component labels of the faces joined to the joints they meet (looked up by face id)."""
+
+    def __init__(self, faces: np.ndarray, joints: np.ndarray, keep: np.ndarray) -> None:
+        pairs = np.stack([faces[keep], joints[keep]], axis=1)
+        self.ids, inverse = np.unique(pairs, return_inverse=True)
+        self.labels = label_components(len(self.ids), inverse.reshape(-1, 2))
+
+    def __getitem__(self, faces: np.ndarray) -> np.ndarray:
+        return self.labels[np.searchsorted(self.ids, faces)]
 
 
 def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group):
