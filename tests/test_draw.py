@@ -130,6 +130,17 @@ def test_figure9_gallery_shows_the_lattice_saddles():
     assert len(svg_ids(svg, "-node-")) == 8 + 4 + 16 + 10
 
 
+def test_solid_vs_surface_figure():
+    models = {name: load(name) for name in figures.SOLID_VS_SURFACE}
+    result = figures.solid_vs_surface(models, 2)
+    solid, surface = result.panels["frame_flat"]
+    assert (solid.nodes, solid.arcs, surface.nodes, surface.arcs) == (2, 1, 2, 2)
+    solid, surface = result.panels["cup"]
+    assert (solid.nodes, surface.nodes) == (4, 4)
+    svg = figures.render(result.figure, "svg").decode()
+    assert len(svg_ids(svg, "-node-")) == 2 + 2 + 4 + 4
+
+
 def test_figures_command_writes_every_file(tmp_path):
     done = subprocess.run(
         [

@@ -3,7 +3,8 @@
     python -m reeb_scad.draw.figures --models models --out figures
 
 writes figure1, figure8 and figure9 as PNG and SVG (and figure8's step table
-as text).  The paper's models use the height axis y.
+as text), and solid_vs_surface (a flat frame and a cup, height axis z).  The
+paper's models use the height axis y.
 """
 
 from __future__ import annotations
@@ -201,6 +202,38 @@ def figure9(models: dict[str, Model], axis: int) -> Figure:
     return Figure(fig, panels)
 
 
+SOLID_VS_SURFACE = ["frame_flat", "cup"]
+
+
+def solid_vs_surface(models: dict[str, Model], axis: int) -> Figure:
+    """Each model beside its solid graph and its surface graph (both by the sweep)."""
+    plt = pyplot()
+    fig = plt.figure(figsize=(12, 3.4 * len(models)))
+    grid = fig.add_gridspec(
+        len(models), 3, width_ratios=[0.9, 1.1, 1.1], top=_top(fig), wspace=0.45
+    )
+    panels = {}
+    for row, (name, model) in enumerate(models.items()):
+        ax = fig.add_subplot(grid[row, 0], projection="3d")
+        draw_boxes(model.boxes, ax, axis)
+        ax.set_title(name, fontsize=10)
+        panels[name] = tuple(
+            draw_reeb_graph(
+                api.reeb_graph(model, axis, domain),
+                fig.add_subplot(grid[row, column]),
+                legend=True,
+                title=f"{domain}: level sets are {what}",
+                name=f"{name}-{domain}",
+            )
+            for column, domain, what in (
+                (1, "solid", "cross-sections"),
+                (2, "surface", "boundary curves"),
+            )
+        )
+    fig.suptitle("Solid and surface Reeb graphs: they differ where a cross-section has a hole")
+    return Figure(fig, panels)
+
+
 def _top(fig) -> float:
     """Leave room for the title and no more: about half an inch, however tall the figure."""
     return 1 - 0.6 / fig.get_figheight()
@@ -219,11 +252,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="Regenerate the seed paper's figures.")
     parser.add_argument("--models", type=Path, default=Path("models"))
     parser.add_argument("--out", type=Path, default=Path("figures"))
-    parser.add_argument("--only", choices=("1", "8", "9"), action="append")
+    parser.add_argument("--only", choices=("1", "8", "9", "surface"), action="append")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     axis = AXES.index("y")
-    wanted = args.only or ["1", "8", "9"]
+    wanted = args.only or ["1", "8", "9", "surface"]
     written: list[Path] = []
     start = time.perf_counter()
     torus = api.load(args.models / "torus.scad")
@@ -237,13 +270,24 @@ def main(argv=None) -> int:
     if "9" in wanted:
         models = {name: api.load(args.models / f"{name}.scad") for name in GALLERY}
         written += write(figure9(models, axis), args.out / "figure9")
+    if "surface" in wanted:
+        models = {name: api.load(args.models / f"{name}.scad") for name in SOLID_VS_SURFACE}
+        written += write(solid_vs_surface(models, AXES.index("z")), args.out / "solid_vs_surface")
     for path in written:
         print(path, file=sys.stderr)
     print(f"{len(written)} files in {time.perf_counter() - start:.1f} s", file=sys.stderr)
     return 0
 
 
-__all__ = ["PALETTE", "figure1", "figure8", "figure9", "main", "model_and_graph"]
+__all__ = [
+    "PALETTE",
+    "figure1",
+    "figure8",
+    "figure9",
+    "main",
+    "model_and_graph",
+    "solid_vs_surface",
+]
 
 if __name__ == "__main__":
     sys.exit(main())
