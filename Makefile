@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools figures bench clean
+.PHONY: demo test lint tools figures bench bench-surface clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,8 +39,12 @@ $(BIN)/.bench: $(BIN)/.installed
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $@
 
-bench: $(BIN)/.bench
+bench: $(BIN)/.bench bench-surface
 	MPLBACKEND=Agg $(BIN)/python bench/run.py
+
+# The surface sweep beside the solid sweep and the mesh route: bench/surface_vs_solid.md.
+bench-surface: $(BIN)/.installed
+	$(BIN)/python bench/surface_vs_solid.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis
