@@ -167,3 +167,41 @@ def test_keywords_are_not_names():
     assert isinstance(only("cube(truex);").arguments[0].value, ast.Unsupported)
     assert only("cube(true);").arguments[0].value.value is True
     assert isinstance(only("cube(undef);").arguments[0].value, ast.Undef)
+
+
+def _shape(expr):
+    """An expression as nested tuples: type, value, and where it starts."""
+    where = (expr.pos.line, expr.pos.column)
+    if isinstance(expr, ast.Vector):
+        return ("vector", *where, tuple(_shape(i) for i in expr.items))
+    if isinstance(expr, ast.Negate):
+        return ("negate", *where, _shape(expr.operand))
+    return (type(expr).__name__, expr.value, expr.text, *where)
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["cube([1, -2.5, 3e2]);", "cube([ - 1 ,2]);", "cube([1,\n  -2,\n 3]);", "cube([.5, 1.]);"],
+)
+def test_number_vectors_parse_as_the_general_rule_does(text):
+    """A vector of number literals is one token; a comment inside takes the general rule.
+
+    The comment goes just before the bracket, so every number keeps its column.
+    """
+    fast = only(text).arguments[0].value
+    general = only(text.replace("]", "/**/]")).arguments[0].value
+    assert _shape(fast) == _shape(general)
+
+
+def test_number_vector_positions_point_at_each_number():
+    vector = only("cube([1,\n   1e400, -7]);").arguments[0].value
+    big, negative = vector.items[1], vector.items[2]
+    assert (big.pos.line, big.pos.column, big.value) == (2, 4, None)
+    assert (negative.pos.line, negative.pos.column) == (2, 11)
+    assert (negative.operand.pos.line, negative.operand.pos.column) == (2, 12)
+
+
+def test_number_vector_token_leaves_other_brackets_alone():
+    # An expression inside, and indexing right after a name, use the general rules.
+    assert isinstance(only("cube([1 + 2, 3]);").arguments[0].value, ast.Vector)
+    assert isinstance(only("cube(v[0]);").arguments[0].value, ast.Unsupported)

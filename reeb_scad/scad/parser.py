@@ -6,6 +6,7 @@ large generated files (10^5 statements) parse in one pass.
 
 from __future__ import annotations
 
+import re
 import threading
 from fractions import Fraction
 from functools import cache
@@ -180,6 +181,28 @@ class _Builder(Transformer):
     def variable(self, items):
         return ast.Unsupported(f"a variable ('{items[0]}')", self._pos(items[0]))
 
+    def number_vector(self, items):
+        """A vector of number literals lexed as one token: its items, with their positions."""
+        token = items[0]
+        text = str(token)
+        values = []
+        for match in _SIGNED_NUMBER.finditer(text):
+            literal = match.group("number")
+            number = ast.Number(
+                parse_number(literal), literal, self._offset(token, text, match.start("number"))
+            )
+            if match.group("minus") is not None:
+                number = ast.Negate(number, self._offset(token, text, match.start("minus")))
+            values.append(number)
+        return ast.Vector(tuple(values), self._pos(token))
+
+    def _offset(self, token: Token, text: str, offset: int) -> SourcePos:
+        """The position of ``text[offset]``, ``text`` being the text of ``token``."""
+        newlines = text.count("\n", 0, offset)
+        if not newlines:
+            return SourcePos(self.file, token.line, token.column + offset)
+        return SourcePos(self.file, token.line + newlines, offset - text.rfind("\n", 0, offset))
+
     def vector(self, items):
         values = tuple(i for i in items[1:] if i is not None and not isinstance(i, Token))
         return ast.Vector(values, self._pos(items[0]))
@@ -187,6 +210,8 @@ class _Builder(Transformer):
     def range(self, items):
         return ast.Unsupported("a range", self._pos(items[0]))
 
+
+_SIGNED_NUMBER = re.compile(r"(?P<minus>-)?[ \t\r\n]*(?P<number>(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)")
 
 _lock = threading.Lock()
 
