@@ -76,26 +76,37 @@ def build_graph(
     gc.disable()  # millions of attribute dicts, no cycles
     try:
         h, p, d, u = heights[order].tolist(), points[order].tolist(), down.tolist(), up.tolist()
-        graph.add_nodes_from(
-            (
-                i,
-                {
-                    "height": h[i],
-                    "kind": node_kind(d[i], u[i]),
-                    "down": d[i],
-                    "up": u[i],
-                    "x": p[i][0],
-                    "y": p[i][1],
-                    "z": p[i][2],
-                },
-            )
-            for i in range(len(order))
-        )
-        graph.add_edges_from(map(tuple, arcs.tolist()))
+        kinds = [node_kind(a, b) for a, b in zip(d, u)]
+        attributes = [
+            {"height": hi, "kind": k, "down": di, "up": ui, "x": pi[0], "y": pi[1], "z": pi[2]}
+            for hi, k, di, ui, pi in zip(h, kinds, d, u, p)
+        ]
+        _fill(graph, attributes, arcs.tolist())
     finally:
         if paused:
             gc.enable()
     return graph
+
+
+def _fill(graph: nx.MultiDiGraph, attributes: list[dict], arcs: list[list[int]]) -> None:
+    """Nodes 0..n-1 with ``attributes`` and the ``arcs`` (keys 0, 1, ... per pair).
+
+    The same graph as ``add_nodes_from`` and ``add_edges_from`` make (a test
+    checks it), written straight into networkx's adjacency dicts: for a
+    million nodes that is several times faster than the checks those calls
+    make per node and arc.
+    """
+    count = len(attributes)
+    graph._node.update(zip(range(count), attributes))
+    succ = [{} for _ in range(count)]
+    pred = [{} for _ in range(count)]
+    for a, b in arcs:
+        keys = succ[a].get(b)
+        if keys is None:
+            keys = succ[a][b] = pred[b][a] = {}
+        keys[len(keys)] = {}
+    graph._succ.update(zip(range(count), succ))  # _succ is _adj
+    graph._pred.update(zip(range(count), pred))
 
 
 def _splice_regular(arcs: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:

@@ -84,3 +84,20 @@ def test_equivalent_compares_large_graphs_by_hash():
     taller = rows.copy()
     taller[0, 1, 2] += 5
     assert not equivalent(a, reeb_scad.reeb_graph(taller))
+
+
+def test_graph_is_what_networkx_builds_itself():
+    """The graph model writes networkx's dicts directly; compare with the public calls."""
+    frame = [[[0, 0, 0], [3, 1, 1]], [[0, 2, 0], [3, 3, 1]], [[0, 0, 0], [1, 3, 1]]]
+    boxes = np.array(frame + [[[2, 0, 0], [3, 3, 1]], [[5, 0, 0], [6, 1, 4]]])
+    for domain in ("solid", "surface"):
+        graph = reeb_scad.reeb_graph(boxes.astype(float), "z", domain)
+        again = nx.MultiDiGraph(**graph.graph)
+        again.add_nodes_from(graph.nodes(data=True))
+        again.add_edges_from(graph.edges(keys=True, data=True))
+        assert nx.utils.graphs_equal(graph, again)
+        assert list(graph.edges(keys=True)) == list(again.edges(keys=True))
+        assert max(k for _, _, k in graph.edges(keys=True)) == (1 if domain == "surface" else 0)
+        assert dict(graph.pred) == dict(again.pred) and dict(graph.succ) == dict(again.succ)
+        graph.add_edge(0, 1)  # and it stays an ordinary, mutable networkx graph
+        assert graph.number_of_edges() == again.number_of_edges() + 1
