@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 from pathlib import Path
 
 import networkx as nx
@@ -56,6 +57,16 @@ def reeb_graph(
     pairs at tied heights instead of merging them.  ``progress(done, total)``
     is called now and then during a long sweep.
     """
+    paused = gc.isenabled()
+    gc.disable()  # results are large and acyclic: collections would only slow them down
+    try:
+        return _reeb_graph(model, axis, domain, method, raw, progress)
+    finally:
+        if paused:
+            gc.enable()
+
+
+def _reeb_graph(model, axis, domain, method, raw, progress) -> nx.MultiDiGraph:
     if not isinstance(model, Model):
         model = Model(as_boxes(model))
     axis_index = _axis_index(axis)
