@@ -29,10 +29,11 @@ sys.path.insert(0, str(HERE))
 from families import FAMILIES  # noqa: E402
 
 SIZES = [10, 100, 1000, 10_000, 100_000, 1_000_000]
-METHODS = ["sweep", "sweep-arrays", "naive", "union", "mesh", "cereeberus", "vtk"]
+METHODS = ["sweep", "sweep-arrays", "surface", "naive", "union", "mesh", "cereeberus", "vtk"]
 LABELS = {
     "sweep": "sweep (reeb-scad)",
     "sweep-arrays": "sweep, graph as arrays",
+    "surface": "surface sweep (reeb-scad)",
     "naive": "paper's Algorithm 1",
     "union": "manifold3d union alone",
     "mesh": "union + ascending paths",

@@ -29,6 +29,8 @@ def run(method: str, boxes):
         from reeb_scad.sweep.solid import sweep_solid
 
         return lambda: sweep_solid(boxes)
+    if method == "surface":
+        return lambda: reeb_scad.reeb_graph(boxes, domain="surface")
     if method == "naive":
         return lambda: reeb_scad.reeb_graph(boxes, method="naive")
     if method == "union":
