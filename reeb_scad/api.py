@@ -51,8 +51,9 @@ def reeb_graph(
     where they leave two boxes apart.
 
     ``domain`` is ``"solid"`` (level sets are cross-sections) or ``"surface"``
-    (level sets are boundary curves); ``method="mesh"`` meshes the union with
-    manifold3d and runs ascending paths, so it computes the surface graph.
+    (level sets are their boundary curves); the sweep computes either from the
+    boxes, the paper's algorithm the solid graph only, and ``method="mesh"``
+    (manifold3d's union, then ascending paths) the surface graph only.
     ``raw=True`` (mesh only) keeps the tie-broken graph with its extra saddle
     pairs at tied heights instead of merging them.  ``progress(done, total)``
     is called now and then during a long sweep.
