@@ -23,10 +23,14 @@ KINDS = ("min", "max", "join", "split", "saddle")
 
 @dataclass
 class RawGraph:
-    """Nodes (height, representative point) and upward arcs, as a method built them."""
+    """Nodes (height, representative point) and upward arcs, as a method built them.
+
+    ``points`` is a list of (x, y, z) while nodes are added one by one, or an
+    (n, 3) array from a method that makes them all at once.
+    """
 
     heights: list[float] = field(default_factory=list)
-    points: list[tuple[float, float, float]] = field(default_factory=list)
+    points: list[tuple[float, float, float]] | np.ndarray = field(default_factory=list)
     arcs: list[tuple[int, int]] = field(default_factory=list)
 
     def add_node(self, height: float, point: tuple[float, float, float]) -> int:

@@ -254,7 +254,7 @@ def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> S
         points = centre[node_box]
         points[:, axis] = node_height
         raw.heights = node_height
-        raw.points = [tuple(p) for p in points.tolist()]
+        raw.points = points  # an array: millions of tuples would cost seconds
     return SweepResult(raw, found_weak, steps)
 
 
