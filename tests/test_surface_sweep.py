@@ -8,6 +8,8 @@ manifold3d mesh is the same surface) with the mesh method and with
 cereeberus' exact graph on that mesh.
 """
 
+from fractions import Fraction
+
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
@@ -22,6 +24,7 @@ from reeb_scad.contacts import touching_pairs
 from reeb_scad.graph import component_count, loop_count
 from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.sections import find_hole
+from reeb_scad.sweep import surface as surface_sweep
 from reeb_scad.sweep.surface import level_structure
 
 MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
@@ -133,6 +136,17 @@ def test_larger_models_match_surface_oracle(boxes, axis):
     _agrees_with_oracle(boxes, axis)
 
 
+@pytest.mark.parametrize("margin", [1e-3, 0.25, 1.0])
+@settings(max_examples=150)
+@given(boxes=exact_boxes(step=Fraction(1, 2), max_boxes=12).map(to_array), axis=AXIS)
+def test_windows_around_events_match_surface_oracle(margin, boxes, axis):
+    """Every group computed in a window first (tight windows fail often, wide ones rarely)."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
+        patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
+        _agrees_with_oracle(boxes, axis)
+
+
 def _no_thin_contacts(boxes) -> bool:
     _, dims = touching_pairs(boxes)
     return not (dims < 2).any()
@@ -218,3 +232,23 @@ def test_corner_touching_rectangles_are_two_loops():
     # At (1, 1) the two loops are told apart by the cell each bounds.
     assert sorted(above) == [(0.0, 0.0, 4), (1.0, 1.0, 4)]
     assert sorted((len(d), len(u)) for d, u, _ in components) == [(0, 1), (0, 1)]
+
+
+def test_a_hole_filled_in_a_big_plate_is_settled_in_a_window(monkeypatch):
+    """A 6x6 plate of cubes with a hole, filled from z=1: only the hole's loop changes."""
+    plate = [[[i, j, 0], [i + 1, j + 1, 2]] for i in range(6) for j in range(6) if (i, j) != (2, 2)]
+    boxes = np.array(plate + [[[2, 2, 1], [3, 3, 3]]], float)
+    used = []
+    compute = surface_sweep.level_structures
+
+    def recording(groups):
+        results = compute(groups)
+        used.extend(g[2] is not None and not r[3] for g, r in zip(groups, results))
+        return results
+
+    monkeypatch.setattr(surface_sweep, "level_structures", recording)
+    graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
+    assert any(used)  # the event at z=1 was settled in its window
+    assert same_graph(graph, surface_oracle_graph(boxes, 2))
+    # The hole's wall ends where the filler's bottom closes it: a maximum at z=1.
+    assert (1.0, MAX, 1, 0) in signature(graph)

@@ -20,6 +20,11 @@ component, whose boxes are all in the group whenever the loop is looked at
 again, so the key found below t is the key that was stored above the event
 that made the loop.  A level component with one loop below and one above is
 regular and passes the arc on.
+
+In a big group most loops do not meet the faces at t; the group is first
+computed in a window around the boxes that start or end there, which is
+exact when every loop meeting those faces closes inside it, and computed
+whole otherwise.
 """
 
 from __future__ import annotations
@@ -76,11 +81,15 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
     # structures of all those groups are computed together and the arcs
     # made, event by event.
     events: list[tuple[float, int | None, int]] = []  # (height, lone box, group index)
-    groups: list[tuple[np.ndarray, np.ndarray]] = []
+    groups: list[tuple] = []  # (rectangles below, above, window or None)
+    whole: dict[int, tuple] = {}  # a windowed group's rectangles, in case the window fails
     work = 0
 
     def flush() -> None:
         structures = level_structures(groups)
+        retry = [i for i, result in enumerate(structures) if result[3]]
+        for i, result in zip(retry, level_structures([whole[i] for i in retry])):
+            structures[i] = result
         for t, seed, index in events:
             if seed is not None:  # a box on its own: a rectangle's loop starts or ends
                 x, y = corner[seed]
@@ -92,7 +101,7 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
                 else:
                     raw.arcs.append((live.pop(key), node))
                 continue
-            below_keys, above_keys, components = structures[index]
+            below_keys, above_keys, components, _ = structures[index]
             leaving = [live.pop(key) for key in below_keys]
             for below, above, (x, y) in components:
                 if len(below) == 1 and len(above) == 1:
@@ -104,6 +113,7 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
                     live[above_keys[a]] = node
         events.clear()
         groups.clear()
+        whole.clear()
 
     for level, t in enumerate(heights):
         if progress is not None and level % PROGRESS_EVERY == 0:
@@ -123,9 +133,15 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
                 continue
             members = np.array(group)
             g_low, g_high = low_a[members], high_a[members]
-            groups.append((rects[members[g_low < t]], rects[members[g_high > t]]))
+            full = (rects[members[g_low < t]], rects[members[g_high > t]], None)
+            windowed = (
+                _windowed(rects[members], g_low, g_high, t) if len(group) >= WINDOW_FROM else None
+            )
+            if windowed is not None:
+                whole[len(groups)] = full
+            groups.append(windowed or full)
             events.append((t, None, len(groups) - 1))
-            work += (2 * len(group) + 2) ** 2
+            work += (2 * len(groups[-1][0]) + 2 * len(groups[-1][1]) + 2) ** 2
         if work > ATLAS_CELLS:
             flush()
             work = 0
@@ -133,6 +149,30 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
     if live:
         raise AssertionError(f"{len(live)} loops never ended")
     return raw
+
+
+WINDOW_MARGIN = 1.0  # the window around an event's boxes, in multiples of their extent
+WINDOW_FROM = 24  # boxes in a group: smaller groups are cheaper to compute whole
+
+
+def _windowed(rects: np.ndarray, low: np.ndarray, high: np.ndarray, t: float):
+    """A group's rectangles clipped to a window around the boxes that start or end at t.
+
+    Everything that changes at t (the faces at t) lies inside the window.
+    Loops that meet those faces and close inside the window are found
+    exactly there; if one reaches the window's edge, the whole group is
+    computed instead.  ``None`` when the window would hold the whole group.
+    """
+    changing = rects[(low == t) | (high == t)]
+    lo, hi = changing[:, 0].min(axis=0), changing[:, 1].max(axis=0)
+    margin = WINDOW_MARGIN * float((hi - lo).max())
+    lo, hi = lo - margin, hi + margin
+    inside = ((rects[:, 0] < hi) & (rects[:, 1] > lo)).all(axis=1)
+    if inside.all() and (rects[:, 0] >= lo).all() and (rects[:, 1] <= hi).all():
+        return None
+    clipped = np.stack([np.maximum(rects[:, 0], lo), np.minimum(rects[:, 1], hi)], axis=1)
+    below, above = inside & (low < t), inside & (high > t)
+    return clipped[below], clipped[above], (lo, hi)
 
 
 def _boxes_by_level(start: np.ndarray, end: np.ndarray, levels: np.ndarray) -> list[list[int]]:
@@ -154,15 +194,21 @@ def level_structure(below: np.ndarray, above: np.ndarray):
     loop, and per level component the indices of its loops below, of its loops
     above, and a point of it in the plane.
     """
-    return level_structures([(below, above)])[0]
+    return level_structures([(below, above, None)])[0][:3]
 
 
-def level_structures(groups: list[tuple[np.ndarray, np.ndarray]]) -> list:
-    """:func:`level_structure` of many groups, computed together in chunks."""
+def level_structures(groups: list[tuple]) -> list:
+    """:func:`level_structure` of many groups ``(below, above, window)``, computed together.
+
+    With a window ``(lo, hi)`` the rectangles are clipped to it: only the level
+    components with faces are returned, and the fourth item of the result
+    says whether one of them has a loop reaching the window's edge (then the
+    result is not to be used).
+    """
     results: list = [None] * len(groups)
     # Each group's cells form a block of rows of one array (an atlas) as wide
     # as its widest group: sort by width so that blocks of similar width share.
-    width = [len(b) + len(a) for b, a in groups]
+    width = [len(g[0]) + len(g[1]) for g in groups]
     order = sorted(range(len(groups)), key=width.__getitem__)
     chunk: list[int] = []
     rows = 0
@@ -198,6 +244,11 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
     count = len(chunk)
     below = [groups[i][0] for i in chunk]
     above = [groups[i][1] for i in chunk]
+    window_lo = np.full((count, 2), np.nan)
+    window_hi = np.full((count, 2), np.nan)
+    for g, i in enumerate(chunk):
+        if groups[i][2] is not None:
+            window_lo[g], window_hi[g] = groups[i][2]
     rects = np.concatenate(below + above)
     side = np.concatenate(
         [np.zeros(sum(map(len, below)), bool), np.ones(sum(map(len, above)), bool)]
@@ -257,21 +308,38 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
     fans = FAN_TABLE[code_a | code_b << 4].astype(np.int64)
     level_label = _Labels(slots, total + 8 * vertex[:, None] + fans, fans >= 0)
 
+    on_edge = (
+        (x == window_lo[vertex_group, 0])
+        | (x == window_hi[vertex_group, 0])
+        | (y == window_lo[vertex_group, 1])
+        | (y == window_hi[vertex_group, 1])
+    )
     sides = []
     for code, walls in ((code_a, slots[:, 4:8]), (code_b, slots[:, 8:12])):
         layer = LAYER_TABLE[code].astype(np.int64)
         loop_label = _Labels(walls, total + 2 * vertex[:, None] + layer, layer >= 0)
-        sides.append(_loops(code, walls, layer, loop_label, level_label, x, y, vertex_group))
+        sides.append(
+            _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_edge)
+        )
+    faced = set(level_label[slots[:, :4][fans[:, :4] >= 0]].tolist())
 
     keys: list[list[list]] = [[[], []] for _ in range(count)]
     comps: list[dict] = [{} for _ in range(count)]
-    for s, (loop_keys, loop_level, loop_group) in enumerate(sides):
-        for key, comp, g in zip(loop_keys, loop_level.tolist(), loop_group.tolist()):
+    failed = [False] * count
+    windowed = [groups[i][2] is not None for i in chunk]
+    for s, (loop_keys, loop_level, loop_group, loop_edge) in enumerate(sides):
+        for key, comp, g, edge in zip(
+            loop_keys, loop_level.tolist(), loop_group.tolist(), loop_edge.tolist()
+        ):
+            if windowed[g]:
+                if comp not in faced:
+                    continue  # a loop no face meets: it goes through t unchanged
+                failed[g] = failed[g] or edge
             entry = comps[g].setdefault(comp, ([], [], key[:2]))
             entry[s].append(len(keys[g][s]))
             keys[g][s].append(key)
     for g, index in enumerate(chunk):
-        results[index] = (keys[g][0], keys[g][1], list(comps[g].values()))
+        results[index] = (keys[g][0], keys[g][1], list(comps[g].values()), failed[g])
 
 
 def _cells(i0, i1, j0, j1, nx_: int, ny_: int) -> np.ndarray:
@@ -296,8 +364,11 @@ class _Labels:
         return self.labels[np.searchsorted(self.ids, faces)]
 
 
-def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group):
-    """Each loop's key (lowest corner, cells bounded there), level component and group."""
+def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_edge):
+    """Each loop's key (lowest corner, cells bounded there), level component and group.
+
+    Also whether the loop has a corner on its group's window edge.
+    """
     rows, labels, masks = [], [], []
     corner = CORNER_TABLE[code]
     for label in (0, 1):
@@ -309,9 +380,12 @@ def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group):
         masks.append(corner[has, label])
     rows, wall, mask = np.concatenate(rows), np.concatenate(labels), np.concatenate(masks)
     if len(wall) == 0:
-        return [], np.empty(0, np.int64), np.empty(0, np.int64)
+        none = np.empty(0, np.int64)
+        return [], none, none, none.astype(bool)
     _, loop = np.unique(loop_label[wall], return_inverse=True)
     order = np.lexsort((mask, y[rows], x[rows], loop))
     first = order[np.r_[True, loop[order][1:] != loop[order][:-1]]]
     keys = list(zip(x[rows[first]].tolist(), y[rows[first]].tolist(), mask[first].tolist()))
-    return keys, level_label[wall[first]], vertex_group[rows[first]]
+    edge = np.zeros(len(first), bool)
+    np.logical_or.at(edge, loop, on_edge[rows])
+    return keys, level_label[wall[first]], vertex_group[rows[first]], edge
