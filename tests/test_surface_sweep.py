@@ -25,7 +25,7 @@ from reeb_scad.graph import component_count, loop_count
 from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.sections import find_hole
 from reeb_scad.sweep import surface as surface_sweep
-from reeb_scad.sweep.surface import level_structure
+from reeb_scad.sweep.levels import level_structure
 
 MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
 AXIS = st.integers(0, 2)
