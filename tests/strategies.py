@@ -12,6 +12,8 @@ from fractions import Fraction
 import numpy as np
 from hypothesis import strategies as st
 
+from reeb_scad.contacts import touching_pairs
+
 STEPS = {"integer": Fraction(1), "half": Fraction(1, 2), "millesimal": Fraction(1, 1000)}
 
 
@@ -39,6 +41,16 @@ def exact_boxes(draw, step: Fraction = Fraction(1), max_boxes: int = 8, extent: 
             hi.append(b)
         boxes.append((tuple(lo), tuple(hi)))
     return boxes
+
+
+def no_thin_contacts(boxes: np.ndarray) -> bool:
+    """No two boxes touch only along an edge or at a corner.
+
+    There the manifold3d mesh decides the topology its own way, so mesh
+    routes are compared with ours on such models only.
+    """
+    _, dims = touching_pairs(boxes)
+    return not (dims < 2).any()
 
 
 def to_array(boxes) -> np.ndarray:

@@ -13,22 +13,16 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oracle import grid_inside, same_graph, signature
 from peers import cereeberus_graph
-from strategies import models
+from strategies import models, no_thin_contacts
 
 import reeb_scad
 from reeb_scad.api import mesh_reeb_graph
-from reeb_scad.contacts import touching_pairs
 from reeb_scad.errors import ReebScadError
 from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.mesh.surface import validated_mesh
 from reeb_scad.sections import find_hole
 
 AXIS = st.integers(0, 2)
-
-
-def _no_thin_contacts(boxes) -> bool:
-    _, dims = touching_pairs(boxes)
-    return not (dims < 2).any()
 
 
 def _grid_volume(boxes) -> float:
@@ -47,7 +41,7 @@ def test_mesh_volume(boxes):
 @settings(max_examples=100)
 @given(models("half"))
 def test_mesh_parts_are_the_solid_components_without_thin_contacts(boxes):
-    assume(_no_thin_contacts(boxes))
+    assume(no_thin_contacts(boxes))
     parts = nx.number_weakly_connected_components(reeb_scad.reeb_graph(boxes))
     assert mesh_boxes(boxes).parts == parts
 
@@ -114,7 +108,7 @@ def test_raw_graph_has_genus_many_loops_per_component(boxes, axis):
 @settings(max_examples=150)
 @given(models("integer"), AXIS)
 def test_mesh_equals_sweep_without_holes_or_thin_contacts(boxes, axis):
-    assume(_no_thin_contacts(boxes) and find_hole(boxes, axis) is None)
+    assume(no_thin_contacts(boxes) and find_hole(boxes, axis) is None)
     assert same_graph(
         reeb_scad.reeb_graph(boxes, axis, method="mesh"), reeb_scad.reeb_graph(boxes, axis)
     )

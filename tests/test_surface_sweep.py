@@ -16,7 +16,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oracle import same_graph, signature
 from peers import cereeberus_graph
-from strategies import exact_boxes, models, to_array
+from strategies import exact_boxes, models, no_thin_contacts, to_array
 from surface_oracle import surface_oracle_graph
 
 import reeb_scad
@@ -147,11 +147,6 @@ def test_windows_around_events_match_surface_oracle(margin, boxes, axis):
         _agrees_with_oracle(boxes, axis)
 
 
-def _no_thin_contacts(boxes) -> bool:
-    _, dims = touching_pairs(boxes)
-    return not (dims < 2).any()
-
-
 def _agrees_with_peers(boxes, axis):
     ours = reeb_scad.reeb_graph(boxes, axis, domain="surface")
     mesh = mesh_boxes(boxes).mesh
@@ -162,14 +157,14 @@ def _agrees_with_peers(boxes, axis):
 @settings(max_examples=150)
 @given(models("integer"), AXIS)
 def test_integer_models_match_mesh_and_cereeberus(boxes, axis):
-    assume(_no_thin_contacts(boxes))
+    assume(no_thin_contacts(boxes))
     _agrees_with_peers(boxes, axis)
 
 
 @settings(max_examples=100)
 @given(models("half"), AXIS)
 def test_half_models_match_mesh_and_cereeberus(boxes, axis):
-    assume(_no_thin_contacts(boxes))
+    assume(no_thin_contacts(boxes))
     _agrees_with_peers(boxes, axis)
 
 
@@ -181,7 +176,7 @@ def test_millesimal_models_match_mesh_and_cereeberus(boxes, axis):
     manifold3d's tolerance is relative to the model: on a bar 0.001 thick and
     0.5 long, two cubes inside it come out as a second part.
     """
-    assume(_no_thin_contacts(boxes))
+    assume(no_thin_contacts(boxes))
     _agrees_with_peers(boxes * 1000, axis)
 
 
@@ -191,7 +186,7 @@ def test_hundreds_of_boxes_match_mesh(seed):
     rng = np.random.default_rng(seed)
     lo = rng.integers(0, 48, (300, 3)) / 4
     boxes = np.stack([lo, lo + rng.integers(1, 12, (300, 3)) / 4], axis=1)
-    while not _no_thin_contacts(boxes):  # drop a box of each edge or corner contact
+    while not no_thin_contacts(boxes):  # drop a box of each edge or corner contact
         pairs, dims = touching_pairs(boxes)
         boxes = np.delete(boxes, np.unique(pairs[dims < 2, 1]), axis=0)
     assert len(boxes) > 100
