@@ -87,10 +87,12 @@ def _reeb_graph(model, axis, domain, method, raw, progress) -> nx.MultiDiGraph:
         graph.graph["warnings"] = []
         return graph
     if method == "sweep" and domain == "surface":
+        from reeb_scad.contacts import touching_pairs
         from reeb_scad.sweep.surface import sweep_surface
 
-        raw = sweep_surface(model.boxes, axis_index, progress=progress)
-        warnings = _thin_contact_warnings(model, axis_index)
+        contacts = touching_pairs(model.boxes)
+        raw = sweep_surface(model.boxes, axis_index, contacts=contacts, progress=progress)
+        warnings = _thin_contact_warnings(model, axis_index, contacts[1])
     elif method == "sweep":
         from reeb_scad.sweep.solid import sweep_solid
 
@@ -140,12 +142,13 @@ def _axis_index(axis: str | int) -> int:
     raise ValueError(f"axis must be one of x, y, z, not {axis!r}")
 
 
-def _thin_contact_warnings(model: Model, axis: int) -> list[Diagnostic]:
-    """The edge and corner contacts the solid sweep warns about (only run when there are any)."""
-    from reeb_scad.contacts import touching_pairs
+def _thin_contact_warnings(model: Model, axis: int, dims: np.ndarray) -> list[Diagnostic]:
+    """The edge and corner contacts the solid sweep warns about (only run when there are any).
+
+    ``dims`` are the dimensions of the boxes' contacts (from ``touching_pairs``).
+    """
     from reeb_scad.sweep.solid import sweep_solid
 
-    _, dims = touching_pairs(model.boxes)
     if not (dims < 2).any():
         return []
     weak = sweep_solid(model.boxes, axis).weak_contacts

@@ -115,8 +115,8 @@ def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> S
     levels = np.unique(np.concatenate([low, high]))
     start_level = np.searchsorted(levels, low)
     end_level = np.searchsorted(levels, high)
-    start_order, start_bounds = _by_level(start_level, len(levels))
-    end_order, end_bounds = _by_level(end_level, len(levels))
+    start_order, start_bounds = by_level(start_level, len(levels))
+    end_order, end_bounds = by_level(end_level, len(levels))
     weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, levels)
     centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
     heights = levels.tolist()
@@ -448,7 +448,7 @@ class _State:
         return labels
 
 
-def _by_level(level_of_box: np.ndarray, count: int) -> tuple[list[int], list[int]]:
+def by_level(level_of_box: np.ndarray, count: int) -> tuple[list[int], list[int]]:
     """Boxes ordered by level index (box order within a level), and each level's bounds."""
     order = np.argsort(level_of_box, kind="stable")
     bounds = np.searchsorted(level_of_box[order], np.arange(count + 1))

@@ -36,26 +36,32 @@ import numpy as np
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.levels import ATLAS_CELLS, level_structures
+from reeb_scad.sweep.solid import by_level
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
 
 NE_MASK = 4  # a rectangle's lowest corner has the rectangle in its north-east cell
 
 
-def sweep_surface(boxes: np.ndarray, axis: int = 2, *, progress=None) -> RawGraph:
-    """Sweep ``boxes`` (shape (n, 2, 3)) along ``axis``; see the module docstring."""
+def sweep_surface(boxes: np.ndarray, axis: int = 2, *, contacts=None, progress=None) -> RawGraph:
+    """Sweep ``boxes`` (shape (n, 2, 3)) along ``axis``; see the module docstring.
+
+    ``contacts`` is :func:`~reeb_scad.contacts.touching_pairs` of the boxes,
+    when the caller has it already.
+    """
     paused = gc.isenabled()
     gc.disable()  # many small objects, no reference cycles
     try:
-        return _sweep(np.asarray(boxes, dtype=np.float64), axis, progress)
+        boxes = np.asarray(boxes, dtype=np.float64)
+        pairs, dims = touching_pairs(boxes) if contacts is None else contacts
+        return _sweep(boxes, axis, pairs, dims, progress)
     finally:
         if paused:
             gc.enable()
 
 
-def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
+def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
     n = len(boxes)
-    pairs, dims = touching_pairs(boxes)
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
     ptr, nb = indptr.tolist(), neighbours.tolist()
     plane = [a for a in range(3) if a != axis]
@@ -65,7 +71,13 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
     corner = rects[:, 0, :].tolist()
     levels = np.unique(np.concatenate([low_a, high_a]))
     heights = levels.tolist()
-    at = _boxes_by_level(np.searchsorted(levels, low_a), np.searchsorted(levels, high_a), levels)
+    # The boxes starting or ending at each level (ends numbered n + box).
+    order, bounds = by_level(
+        np.concatenate([np.searchsorted(levels, low_a), np.searchsorted(levels, high_a)]),
+        len(levels),
+    )
+    order = [i % n for i in order]
+    at = [order[bounds[k] : bounds[k + 1]] for k in range(len(levels))]
 
     raw = RawGraph()
     live: dict[tuple, int] = {}  # loop key -> the node its arc leaves from
@@ -172,14 +184,3 @@ def _windowed(rects: np.ndarray, low: np.ndarray, high: np.ndarray, t: float):
     clipped = np.stack([np.maximum(rects[:, 0], lo), np.minimum(rects[:, 1], hi)], axis=1)
     below, above = inside & (low < t), inside & (high > t)
     return clipped[below], clipped[above], (lo, hi)
-
-
-def _boxes_by_level(start: np.ndarray, end: np.ndarray, levels: np.ndarray) -> list[list[int]]:
-    """For each level, the boxes starting or ending there."""
-    index = np.concatenate([start, end])
-    box = np.concatenate([np.arange(len(start)), np.arange(len(end))])
-    order = np.argsort(index, kind="stable")
-    bounds = np.searchsorted(index[order], np.arange(len(levels) + 1))
-    flat = box[order].tolist()
-    b = bounds.tolist()
-    return [flat[b[i] : b[i + 1]] for i in range(len(levels))]
