@@ -107,22 +107,23 @@ def _fans(below: list[bool], above: list[bool]) -> list[int]:
     return [roots.setdefault(find(s), len(roots)) if present[s] else -1 for s in range(12)]
 
 
+def _corner_table() -> np.ndarray:
+    """(16, 2): at each arrangement of a layer's cells, the cells each loop label bounds.
+
+    Nonzero only at corners, where a boundary loop turns (one or three cells
+    inside, or two diagonal ones: two loops, one around each).  The loop key
+    tells loops meeting at a corner apart by these cells (a bit per quadrant).
+    """
+    table = np.zeros((16, 2), np.int64)
+    for code in range(16):
+        inside = [c for c in range(4) if code >> c & 1]
+        if len(inside) in (1, 3):
+            table[code, 0] = code
+        elif code in (0b0101, 0b1010):
+            table[code] = [1 << c for c in inside]  # labels follow edge_pairs' order
+    return table
+
+
 LAYER_TABLE = _layer_table()
 FAN_TABLE = _fan_table()
-
-# A layer's corners: the arrangements at which a boundary loop turns.  For the
-# loop key, each loop at a corner is told apart by the inside cells it bounds.
-_CORNER_MASKS = {}
-for _code in range(16):
-    _inside = tuple(bool(_code >> c & 1) for c in range(4))
-    _count = sum(_inside)
-    if _count in (1, 3):
-        _CORNER_MASKS[_code] = [_code]
-    elif _code in (0b0101, 0b1010):
-        _CORNER_MASKS[_code] = [1 << c for c in range(4) if _inside[c]]
-CORNER_MASKS = _CORNER_MASKS
-
-# The same as an array: the mask of each loop label at each arrangement, 0 if none.
-CORNER_TABLE = np.zeros((16, 2), np.int64)
-for _code, _masks in CORNER_MASKS.items():
-    CORNER_TABLE[_code, : len(_masks)] = _masks
+CORNER_TABLE = _corner_table()
