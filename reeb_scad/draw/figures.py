@@ -172,14 +172,9 @@ def figure8(model: Model, axis: int) -> tuple[Figure, str]:
 
 def figure9(models: dict[str, Model], axis: int) -> Figure:
     """The gallery: each model, its tri-mesh result (tie-broken) and its CSG result."""
-    plt = pyplot()
-    fig = plt.figure(figsize=(11, 3.2 * len(models)))
-    grid = fig.add_gridspec(len(models), 3, width_ratios=[0.9, 1.1, 1.1], top=_top(fig))
+    fig, grid = _model_rows(models, axis, width=11, row_height=3.2)
     panels = {}
     for row, (name, model) in enumerate(models.items()):
-        ax = fig.add_subplot(grid[row, 0], projection="3d")
-        draw_boxes(model.boxes, ax, axis)
-        ax.set_title(name, fontsize=10)
         raw = api.reeb_graph(model, axis, method="mesh", raw=True)
         csg = api.reeb_graph(model, axis)
         panels[name] = (
@@ -207,16 +202,9 @@ SOLID_VS_SURFACE = ["frame_flat", "cup"]
 
 def solid_vs_surface(models: dict[str, Model], axis: int) -> Figure:
     """Each model beside its solid graph and its surface graph (both by the sweep)."""
-    plt = pyplot()
-    fig = plt.figure(figsize=(12, 3.4 * len(models)))
-    grid = fig.add_gridspec(
-        len(models), 3, width_ratios=[0.9, 1.1, 1.1], top=_top(fig), wspace=0.45
-    )
+    fig, grid = _model_rows(models, axis, width=12, row_height=3.4, wspace=0.45)
     panels = {}
     for row, (name, model) in enumerate(models.items()):
-        ax = fig.add_subplot(grid[row, 0], projection="3d")
-        draw_boxes(model.boxes, ax, axis)
-        ax.set_title(name, fontsize=10)
         panels[name] = tuple(
             draw_reeb_graph(
                 api.reeb_graph(model, axis, domain),
@@ -232,6 +220,19 @@ def solid_vs_surface(models: dict[str, Model], axis: int) -> Figure:
         )
     fig.suptitle("Solid and surface Reeb graphs: they differ where a cross-section has a hole")
     return Figure(fig, panels)
+
+
+def _model_rows(models: dict[str, Model], axis: int, *, width, row_height, **grid_options):
+    """A figure with a row per model: the model in 3D, then room for two graphs."""
+    fig = pyplot().figure(figsize=(width, row_height * len(models)))
+    grid = fig.add_gridspec(
+        len(models), 3, width_ratios=[0.9, 1.1, 1.1], top=_top(fig), **grid_options
+    )
+    for row, (name, model) in enumerate(models.items()):
+        ax = fig.add_subplot(grid[row, 0], projection="3d")
+        draw_boxes(model.boxes, ax, axis)
+        ax.set_title(name, fontsize=10)
+    return fig, grid
 
 
 def _top(fig) -> float:
