@@ -25,13 +25,13 @@ KINDS = ("min", "max", "join", "split", "saddle")
 class RawGraph:
     """Nodes (height, representative point) and upward arcs, as a method built them.
 
-    ``points`` is a list of (x, y, z) while nodes are added one by one, or an
-    (n, 3) array from a method that makes them all at once.
+    Lists while nodes are added one by one; a method that makes them all at
+    once may give arrays instead: heights (n,), points (n, 3), arcs (m, 2).
     """
 
-    heights: list[float] = field(default_factory=list)
+    heights: list[float] | np.ndarray = field(default_factory=list)
     points: list[tuple[float, float, float]] | np.ndarray = field(default_factory=list)
-    arcs: list[tuple[int, int]] = field(default_factory=list)
+    arcs: list[tuple[int, int]] | np.ndarray = field(default_factory=list)
 
     def add_node(self, height: float, point: tuple[float, float, float]) -> int:
         self.heights.append(float(height))

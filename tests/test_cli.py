@@ -268,7 +268,9 @@ def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path):
     monkeypatch.setattr(cli, "PROGRESS_FROM", 1)
     monkeypatch.setattr(solid, "PROGRESS_EVERY", 50)
     path = tmp_path / "row.scad"
-    path.write_text("".join(f"translate([{3 * i}, 0, {i}]) cube(1);\n" for i in range(100)))
+    # A staircase: each cube rests on half of the one below (boxes touching
+    # nothing are not swept one by one, so they would report no progress).
+    path.write_text("".join(f"translate([{i / 2}, 0, {i}]) cube(1);\n" for i in range(100)))
     assert cli.main([str(path), "--json", str(tmp_path / "g.json")]) == 0
     err = capsys.readouterr().err.splitlines()
     assert err == [f"reeb-scad: sweep {p}% ({d} of 101 heights)" for p, d in ((49, 50), (99, 100))]

@@ -8,7 +8,8 @@ level set includes the plane itself, so a cube resting on another continues
 its arc.
 
 Only the components an event touches are examined, and the smaller side
-pays.  Contacts are found once (:mod:`reeb_scad.contacts`).  Every active box
+pays; boxes that touch no other are not swept at all (one arc each).
+Contacts are found once (:mod:`reeb_scad.contacts`).  Every active box
 carries its component's label.  Components that meet at a level merge into
 the largest, relabelling only the others.  When boxes end, searches start
 from their remaining neighbours, one step each in turn, merging where they
@@ -112,11 +113,21 @@ def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> S
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
     ptr, nb = indptr.tolist(), neighbours.tolist()
     low, high = boxes[:, 0, axis], boxes[:, 1, axis]
+    # A box that touches no other is a component from its bottom to its top:
+    # a minimum, a maximum and one arc, made with numpy.  The loop below sees
+    # only the others (all of them when tracing, whose steps count every box).
+    swept = np.ones(n, bool)
+    if not trace:
+        swept[:] = False
+        swept[pairs.ravel()] = True
+    alone = np.flatnonzero(~swept)
+    low, high = low[swept], high[swept]
+    swept_box = np.flatnonzero(swept)
     levels = np.unique(np.concatenate([low, high]))
     start_level = np.searchsorted(levels, low)
     end_level = np.searchsorted(levels, high)
-    start_order, start_bounds = by_level(start_level, len(levels))
-    end_order, end_bounds = by_level(end_level, len(levels))
+    start_order, start_bounds = by_level(start_level, len(levels), swept_box)
+    end_order, end_bounds = by_level(end_level, len(levels), swept_box)
     weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, levels)
     centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
     heights = levels.tolist()
@@ -250,11 +261,22 @@ def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> S
                 step.labels_above = state.labels()
 
         open_slab_queries = _check_slabs(open_slab_queries, weak, level, heights, label, found_weak)
-    if node_box:
-        points = centre[node_box]
-        points[:, axis] = node_height
-        raw.heights = node_height
-        raw.points = points  # an array: millions of tuples would cost seconds
+    # Nodes and arcs as arrays: millions of tuples would cost seconds.
+    first_alone = len(node_box)
+    node_box = np.concatenate([np.asarray(node_box, np.int64), alone, alone])
+    node_height = np.concatenate(
+        [np.asarray(node_height, np.float64), boxes[alone, 0, axis], boxes[alone, 1, axis]]
+    )
+    points = centre[node_box]
+    points[:, axis] = node_height
+    alone_bottom = first_alone + np.arange(len(alone))
+    raw.arcs = np.concatenate(
+        [
+            np.asarray(raw.arcs, np.int64).reshape(-1, 2),
+            np.stack([alone_bottom, alone_bottom + len(alone)], axis=1),
+        ]
+    )
+    raw.heights, raw.points = node_height, points
     return SweepResult(raw, found_weak, steps)
 
 
@@ -448,11 +470,16 @@ class _State:
         return labels
 
 
-def by_level(level_of_box: np.ndarray, count: int) -> tuple[list[int], list[int]]:
-    """Boxes ordered by level index (box order within a level), and each level's bounds."""
+def by_level(
+    level_of_box: np.ndarray, count: int, box: np.ndarray | None = None
+) -> tuple[list[int], list[int]]:
+    """Boxes ordered by level index (box order within a level), and each level's bounds.
+
+    ``box`` numbers the entries of ``level_of_box`` when they are not 0, 1, ...
+    """
     order = np.argsort(level_of_box, kind="stable")
     bounds = np.searchsorted(level_of_box[order], np.arange(count + 1))
-    return order.tolist(), bounds.tolist()
+    return (order if box is None else box[order]).tolist(), bounds.tolist()
 
 
 @dataclass
