@@ -14,6 +14,11 @@ import numpy as np
 
 # Candidate pairs examined per vectorised step: bounds the temporary arrays.
 _CHUNK = 1 << 22
+# (box, cell) entries handled at once: the cells are cut into slabs along x
+# of about this many entries, so that a slab's arrays stay in the cache.
+_SLAB_ENTRIES = 1 << 17
+# Boxes whose extents choose the grid cell (a strided sample of larger models).
+_CELL_SAMPLE = 1 << 16
 
 
 def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -25,7 +30,9 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     and reported only in the cell that holds the lower corner of their
     intersection, so each pair is found once.  Sparse models cost
     O(n log n + k); only crowded cells, such as long bars crossing, approach
-    all pairs, as their k does.
+    all pairs, as their k does.  The grid is worked through in slabs along x,
+    each small enough to stay in the cache, so time per box holds steady as
+    models grow.
     """
     n = len(boxes)
     if n < 2:
@@ -35,43 +42,93 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     cell = _cell_size(lo, hi, origin)
     first = np.floor((lo - origin) / cell).astype(np.int64)
     # Work on the boxes renumbered in the order of their first cell: boxes
-    # that meet then sit close in memory, which keeps large models in cache.
+    # that meet then sit close in memory, and each slab's boxes are a run.
     dims = (np.floor((hi.max(axis=0) - origin) / cell).astype(np.int64)) + 2
     local = np.argsort((first[:, 0] * dims[1] + first[:, 1]) * dims[2] + first[:, 2], kind="stable")
     lo, hi, first = lo[local], hi[local], first[local]
     last = np.floor((hi - origin) / cell).astype(np.int64)
-    spans = last - first + 1
-    counts = spans.prod(axis=1)
-    box = np.repeat(np.arange(n), counts)
-    rank = np.arange(len(box)) - np.repeat(np.cumsum(counts) - counts, counts)
-    sy, sz = spans[box, 1], spans[box, 2]
-    cx = first[box, 0] + rank // (sy * sz)
-    cy = first[box, 1] + (rank // sz) % sy
-    cz = first[box, 2] + rank % sz
-    key = (cx * dims[1] + cy) * dims[2] + cz
-    order = np.argsort(key, kind="stable")  # boxes are already in order within a key
-    key, box = key[order], box[order]
-    # Pairs within each cell: element p pairs with the later elements of its run.
-    run_end = np.searchsorted(key, key, side="right")
-    partners = run_end - np.arange(len(key)) - 1
+    grid = _Grid(lo, hi, first, last, origin, cell, dims)
     found_pairs, found_dims = [], []
-    for start, stop in _chunks(partners):
-        sub = partners[start:stop]
-        i = np.repeat(np.arange(start, stop), sub)
-        j = i + 1 + np.arange(len(i)) - np.repeat(np.cumsum(sub) - sub, sub)
-        a, b = box[i], box[j]
-        overlap = np.minimum(hi[a], hi[b]) - np.maximum(lo[a], lo[b])
-        meets = (overlap >= 0).all(axis=1)
-        a, b, overlap, cell_key = a[meets], b[meets], overlap[meets], key[i[meets]]
-        corner = np.floor((np.maximum(lo[a], lo[b]) - origin) / cell).astype(np.int64)
-        home = (corner[:, 0] * dims[1] + corner[:, 1]) * dims[2] + corner[:, 2]
-        once = home == cell_key
-        a, b = local[a[once]], local[b[once]]  # back to the caller's numbering
-        found_pairs.append(np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1))
-        found_dims.append((overlap[once] > 0).sum(axis=1).astype(np.int8))
+    for x0, x1 in _slabs(first, last):
+        for a, b, dim in grid.pairs_in_slab(x0, x1):
+            a, b = local[a], local[b]  # back to the caller's numbering
+            found_pairs.append(np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1))
+            found_dims.append(dim)
     if not found_pairs:
         return _empty()
     return np.concatenate(found_pairs).astype(np.int64), np.concatenate(found_dims)
+
+
+class _Grid:
+    """Boxes (numbered by first cell) binned on the grid; pairs found cell by cell."""
+
+    def __init__(self, lo, hi, first, last, origin, cell, dims) -> None:
+        self.lo, self.hi, self.first, self.last = lo, hi, first, last
+        self.origin, self.cell, self.dims = origin, cell, dims
+        self.widest = int((last[:, 0] - first[:, 0]).max())
+
+    def pairs_in_slab(self, x0: int, x1: int) -> Iterator[tuple[np.ndarray, ...]]:
+        """Pairs (a, b, dimension) whose intersection's lower corner is in columns x0..x1-1."""
+        lo, hi, first, last, dims = self.lo, self.hi, self.first, self.last, self.dims
+        # The boxes reaching the slab: their first column is at most x1 - 1 and
+        # at least x0 - widest (a run, by the numbering), their last >= x0.
+        if x0 == 0 and x1 > last[:, 0].max():  # one slab: every box, unclipped
+            member, f, spans = None, first, last - first + 1
+        else:
+            begin, end = np.searchsorted(first[:, 0], [x0 - self.widest, x1])
+            member = begin + np.flatnonzero(last[begin:end, 0] >= x0)
+            f, g = first[member], last[member]
+            f[:, 0] = np.maximum(f[:, 0], x0)
+            g[:, 0] = np.minimum(g[:, 0], x1 - 1)
+            spans = g - f + 1
+        if len(f) < 2:
+            return
+        counts = spans.prod(axis=1)
+        entry = np.repeat(np.arange(len(f)), counts)
+        rank = np.arange(len(entry)) - np.repeat(np.cumsum(counts) - counts, counts)
+        sy, sz = spans[entry, 1], spans[entry, 2]
+        cx = f[entry, 0] + rank // (sy * sz)
+        cy = f[entry, 1] + (rank // sz) % sy
+        cz = f[entry, 2] + rank % sz
+        key = (cx * dims[1] + cy) * dims[2] + cz
+        order = np.argsort(key, kind="stable")  # boxes are already in order within a key
+        key, box = key[order], entry[order]
+        if member is not None:
+            box = member[box]
+        # Pairs within each cell: element p pairs with the later elements of its run.
+        run_end = np.searchsorted(key, key, side="right")
+        partners = run_end - np.arange(len(key)) - 1
+        for start, stop in _chunks(partners):
+            sub = partners[start:stop]
+            i = np.repeat(np.arange(start, stop), sub)
+            j = i + 1 + np.arange(len(i)) - np.repeat(np.cumsum(sub) - sub, sub)
+            a, b = box[i], box[j]
+            overlap = np.minimum(hi[a], hi[b]) - np.maximum(lo[a], lo[b])
+            meets = (overlap >= 0).all(axis=1)
+            a, b, overlap, cell_key = a[meets], b[meets], overlap[meets], key[i[meets]]
+            corner = np.floor((np.maximum(lo[a], lo[b]) - self.origin) / self.cell)
+            corner = corner.astype(np.int64)
+            home = (corner[:, 0] * dims[1] + corner[:, 1]) * dims[2] + corner[:, 2]
+            once = home == cell_key
+            yield a[once], b[once], (overlap[once] > 0).sum(axis=1).astype(np.int8)
+
+
+def _slabs(first: np.ndarray, last: np.ndarray) -> Iterator[tuple[int, int]]:
+    """Column ranges [x0, x1) holding about ``_SLAB_ENTRIES`` (box, cell) entries each."""
+    columns = int(last[:, 0].max()) + 1
+    spans = last - first + 1
+    per_column = spans[:, 1] * spans[:, 2]  # a box's entries in each of its columns
+    if float(per_column @ spans[:, 0]) <= _SLAB_ENTRIES:
+        yield 0, columns
+        return
+    weight = np.bincount(first[:, 0], per_column, columns + 1)
+    weight -= np.bincount(last[:, 0] + 1, per_column, columns + 1)
+    cumulative = np.cumsum(np.cumsum(weight)[:columns])
+    cuts = np.searchsorted(
+        cumulative, np.arange(1, cumulative[-1] // _SLAB_ENTRIES + 1) * _SLAB_ENTRIES
+    )
+    bounds = np.unique(np.concatenate([[0], cuts + 1, [columns]]).clip(0, columns))
+    yield from zip(bounds[:-1].tolist(), bounds[1:].tolist())
 
 
 def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray:
@@ -79,17 +136,20 @@ def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray
 
     Small cells make each box cover many cells (binning costs); large ones
     crowd many boxes into a cell (pair tests cost).  For each candidate the
-    number of (box, cell) entries is exact and the pairs per cell are
-    estimated as if the entries were spread evenly over the occupied extent.
+    number of (box, cell) entries is counted on a strided sample of the boxes
+    and the pairs per cell are estimated as if the entries were spread evenly
+    over the occupied extent.
     """
-    extent = hi - lo
     span = hi.max(axis=0) - origin
+    stride = max(1, len(lo) // _CELL_SAMPLE)
+    lo, hi = lo[::stride], hi[::stride]
+    extent = hi - lo
     base = np.maximum(np.median(extent, axis=0), np.maximum(span, 1.0) * 1e-9)
     best, best_cost = base, np.inf
     for factor in (0.5, 1.0, 2.0, 4.0, 8.0):
         cell = base * factor
         spans = np.floor((hi - origin) / cell) - np.floor((lo - origin) / cell) + 1
-        entries = float(spans.prod(axis=1).sum())
+        entries = float(spans.prod(axis=1).sum()) * stride
         cells = float(np.prod(np.floor(span / cell) + 1))
         cost = entries + entries * entries / (2 * min(cells, entries))
         if cost < best_cost:

@@ -1,10 +1,13 @@
 """Contacts against brute force: every intersecting pair once, with its dimension."""
 
+from contextlib import contextmanager
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from strategies import models
 
+from reeb_scad import contacts
 from reeb_scad.contacts import adjacency, touching_pairs
 
 
@@ -38,12 +41,33 @@ def test_contacts_with_long_bars(boxes, axis, stretch):
     assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
 
 
+@settings(max_examples=200)
+@given(models("half", max_boxes=20), st.integers(0, 2), st.integers(0, 30), st.integers(1, 40))
+def test_contacts_found_slab_by_slab(boxes, axis, stretch, budget):
+    """Cut into slabs of a few entries, each pair is still found exactly once."""
+    boxes = boxes.copy()
+    boxes[::3, 1, axis] += stretch  # long bars cross many slabs
+    with _slab_entries(budget):
+        assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+
+
+@contextmanager
+def _slab_entries(budget):
+    saved, contacts._SLAB_ENTRIES = contacts._SLAB_ENTRIES, budget
+    try:
+        yield
+    finally:
+        contacts._SLAB_ENTRIES = saved
+
+
 def test_dense_and_sparse_random_clutter():
     rng = np.random.default_rng(5)
     for side in (3.0, 30.0):
         lo = rng.uniform(0, side, (400, 3))
         boxes = np.stack([lo, lo + rng.uniform(0.2, 2.5, (400, 3))], axis=1)
         assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+        with _slab_entries(500):
+            assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
 
 
 def test_adjacency_lists_both_directions():
