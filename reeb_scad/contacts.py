@@ -14,11 +14,11 @@ import numpy as np
 
 # Candidate pairs examined per vectorised step: bounds the temporary arrays.
 _CHUNK = 1 << 22
-# (box, cell) entries handled at once: the cells are cut into slabs along x
-# of about this many entries, so that a slab's arrays stay in the cache.
+# (box, cell) entries handled at once: the cells are cut into slabs along one
+# axis of about this many entries, so that a slab's arrays stay in the cache.
 _SLAB_ENTRIES = 1 << 17
 # Boxes whose extents choose the grid cell (a strided sample of larger models).
-_CELL_SAMPLE = 1 << 16
+_CELL_SAMPLE = 1 << 14
 
 
 def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -30,28 +30,35 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     and reported only in the cell that holds the lower corner of their
     intersection, so each pair is found once.  Sparse models cost
     O(n log n + k); only crowded cells, such as long bars crossing, approach
-    all pairs, as their k does.  The grid is worked through in slabs along x,
-    each small enough to stay in the cache, so time per box holds steady as
-    models grow.
+    all pairs, as their k does.  The grid is worked through in slabs, each
+    small enough to stay in the cache, so time per box holds steady as models
+    grow.
     """
     n = len(boxes)
     if n < 2:
         return _empty()
-    lo, hi = boxes[:, 0, :], boxes[:, 1, :]
+    # Slabs run along an axis the boxes are already sorted on (the sweep
+    # hands them over sorted by their bottoms), else along x after sorting:
+    # each slab's boxes are then a run in memory.  Coordinates are permuted
+    # so that the slab axis comes first.
+    axes = _slab_axes(boxes)
+    local = None
+    if axes is None:
+        axes = (0, 1, 2)
+        local = np.argsort(boxes[:, 0, 0], kind="stable")
+        boxes = boxes[local]
+    lo, hi = boxes[:, 0, list(axes)], boxes[:, 1, list(axes)]
     origin = lo.min(axis=0)
     cell = _cell_size(lo, hi, origin)
     first = np.floor((lo - origin) / cell).astype(np.int64)
-    # Work on the boxes renumbered in the order of their first cell: boxes
-    # that meet then sit close in memory, and each slab's boxes are a run.
-    dims = (np.floor((hi.max(axis=0) - origin) / cell).astype(np.int64)) + 2
-    local = np.argsort((first[:, 0] * dims[1] + first[:, 1]) * dims[2] + first[:, 2], kind="stable")
-    lo, hi, first = lo[local], hi[local], first[local]
     last = np.floor((hi - origin) / cell).astype(np.int64)
-    grid = _Grid(lo, hi, first, last, origin, cell, dims)
+    dims = last.max(axis=0) + 2
+    grid = _Grid(lo, hi, first, last, dims)
     found_pairs, found_dims = [], []
     for x0, x1 in _slabs(first, last):
         for a, b, dim in grid.pairs_in_slab(x0, x1):
-            a, b = local[a], local[b]  # back to the caller's numbering
+            if local is not None:
+                a, b = local[a], local[b]  # back to the caller's numbering
             found_pairs.append(np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1))
             found_dims.append(dim)
     if not found_pairs:
@@ -59,17 +66,29 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(found_pairs).astype(np.int64), np.concatenate(found_dims)
 
 
-class _Grid:
-    """Boxes (numbered by first cell) binned on the grid; pairs found cell by cell."""
+def _slab_axes(boxes: np.ndarray) -> tuple[int, int, int] | None:
+    """The axes with first one along which the boxes' lower corners are sorted, if any."""
+    for axis in (2, 0, 1):
+        bottoms = boxes[:, 0, axis]
+        if (bottoms[1:] >= bottoms[:-1]).all():
+            return (axis, *(a for a in range(3) if a != axis))
+    return None
 
-    def __init__(self, lo, hi, first, last, origin, cell, dims) -> None:
-        self.lo, self.hi, self.first, self.last = lo, hi, first, last
-        self.origin, self.cell, self.dims = origin, cell, dims
+
+class _Grid:
+    """Boxes (sorted on the first axis) binned on the grid; pairs found cell by cell."""
+
+    def __init__(self, lo, hi, first, last, dims) -> None:
+        self.first, self.last, self.dims = first, last, dims
         self.widest = int((last[:, 0] - first[:, 0]).max())
+        # One contiguous array per axis: pair tests gather single values.
+        self.lo_axes = [np.ascontiguousarray(lo[:, k]) for k in range(3)]
+        self.hi_axes = [np.ascontiguousarray(hi[:, k]) for k in range(3)]
+        self.first_axes = [np.ascontiguousarray(first[:, k]) for k in range(3)]
 
     def pairs_in_slab(self, x0: int, x1: int) -> Iterator[tuple[np.ndarray, ...]]:
         """Pairs (a, b, dimension) whose intersection's lower corner is in columns x0..x1-1."""
-        lo, hi, first, last, dims = self.lo, self.hi, self.first, self.last, self.dims
+        first, last, dims = self.first, self.last, self.dims
         # The boxes reaching the slab: their first column is at most x1 - 1 and
         # at least x0 - widest (a run, by the numbering), their last >= x0.
         if x0 == 0 and x1 > last[:, 0].max():  # one slab: every box, unclipped
@@ -91,7 +110,7 @@ class _Grid:
         cy = f[entry, 1] + (rank // sz) % sy
         cz = f[entry, 2] + rank % sz
         key = (cx * dims[1] + cy) * dims[2] + cz
-        order = np.argsort(key, kind="stable")  # boxes are already in order within a key
+        order = np.argsort(key, kind="stable")
         key, box = key[order], entry[order]
         if member is not None:
             box = member[box]
@@ -103,14 +122,19 @@ class _Grid:
             i = np.repeat(np.arange(start, stop), sub)
             j = i + 1 + np.arange(len(i)) - np.repeat(np.cumsum(sub) - sub, sub)
             a, b = box[i], box[j]
-            overlap = np.minimum(hi[a], hi[b]) - np.maximum(lo[a], lo[b])
-            meets = (overlap >= 0).all(axis=1)
-            a, b, overlap, cell_key = a[meets], b[meets], overlap[meets], key[i[meets]]
-            corner = np.floor((np.maximum(lo[a], lo[b]) - self.origin) / self.cell)
-            corner = corner.astype(np.int64)
-            home = (corner[:, 0] * dims[1] + corner[:, 1]) * dims[2] + corner[:, 2]
-            once = home == cell_key
-            yield a[once], b[once], (overlap[once] > 0).sum(axis=1).astype(np.int8)
+            # Two boxes share a run of cells; keep the pair only in the lowest,
+            # which holds the lower corner of their intersection, if any.
+            fx, fy, fz = self.first_axes
+            home = np.maximum(fx[a], fx[b]) * dims[1] + np.maximum(fy[a], fy[b])
+            home = home * dims[2] + np.maximum(fz[a], fz[b])
+            once = home == key[i]
+            a, b = a[once], b[once]
+            dim = np.zeros(len(a), np.int8)
+            for lo, hi in zip(self.lo_axes, self.hi_axes):
+                overlap = np.minimum(hi[a], hi[b]) - np.maximum(lo[a], lo[b])
+                meets = overlap >= 0
+                a, b, dim = a[meets], b[meets], dim[meets] + (overlap[meets] > 0)
+            yield a, b, dim
 
 
 def _slabs(first: np.ndarray, last: np.ndarray) -> Iterator[tuple[int, int]]:
