@@ -381,8 +381,9 @@ class _State:
     def split(self, ended: list[int], host: int) -> list[int]:
         """The labels of the components ``host`` falls into once ``ended`` are gone.
 
-        Searches start from the ended boxes' active neighbours and take one
-        step each in turn; searches that meet merge.  When at most one merged
+        Searches start from the ended boxes' active neighbours (one search
+        for neighbours touching each other) and take one step each in turn;
+        searches that meet merge.  When at most one merged
         search is still running, the others are whole components: they get
         new labels, and the one still running keeps ``host`` unexplored.
         Which search owns a box is kept in per-box lists stamped with a
@@ -401,8 +402,18 @@ class _State:
                     seeds.append(o)
         if len(seeds) <= 1:
             return [host]
-        parent = list(range(len(seeds)))
-        running = {i: 1 for i in range(len(seeds))}  # root -> searches still running
+        # Seeds that touch each other are one search from the start; in dense
+        # models this alone usually settles that nothing split.
+        groups = _touching_groups(seeds, ptr, nb)
+        if len(groups) == 1:
+            return [host]
+        # One search per group, one step each in turn.
+        count = len(groups)
+        for g, group in enumerate(groups):
+            for box in group:
+                owner[box] = g
+        parent = list(range(count))
+        running = dict.fromkeys(range(count), 1)  # root -> its searches still running
 
         def root(i: int) -> int:
             while parent[i] != i:
@@ -410,53 +421,38 @@ class _State:
                 i = parent[i]
             return i
 
-        # Seeds that touch each other are one search from the start; in dense
-        # models this alone usually settles that nothing split.
-        for i, box in enumerate(seeds):
-            a = root(i)
-            for other in nb[ptr[box] : ptr[box + 1]]:
-                if stamp[other] == gen:
-                    b = root(owner[other])
-                    if a != b:
-                        parent[b] = a
-                        running[a] = running.pop(a) + running.pop(b)
-            if len(running) == 1:
-                return [host]
-        queues = [[box] for box in seeds]
-        members = [[box] for box in seeds]
-        order = list(range(len(seeds)))
+        queues = [group[:] for group in groups]
+        order = list(range(count))
         while len(running) > 1:
-            for i in order:
-                queue = queues[i]
-                if not queue:
-                    continue
+            for g in order:
+                queue = queues[g]
                 box = queue.pop()
-                a = root(i)  # stays i's root: unions below keep a on top
+                a = root(g)  # stays g's root: unions below keep a on top
                 for other in nb[ptr[box] : ptr[box + 1]]:
                     if stamp[other] != gen:
                         if active[other]:
                             stamp[other] = gen
-                            owner[other] = i
+                            owner[other] = g
                             queue.append(other)
-                            members[i].append(other)
-                    else:
+                            groups[g].append(other)
+                    elif owner[other] != g:
                         b = root(owner[other])
                         if a != b:
                             parent[b] = a
                             running[a] = running.pop(a) + running.pop(b)
                 if not queue:
-                    r = root(i)
+                    r = root(g)
                     running[r] -= 1
                     if running[r] == 0:
                         del running[r]
                 if len(running) <= 1:
                     break
-            order = [i for i in order if queues[i]]
+            order = [g for g in order if queues[g]]
         pieces: dict[int, list[int]] = {}
-        for i in range(len(seeds)):
-            r = root(i)
+        for g in range(count):
+            r = root(g)
             if r not in running:
-                pieces.setdefault(r, []).extend(members[i])
+                pieces.setdefault(r, []).extend(groups[g])
         done = sorted(pieces.values(), key=len)
         if not running:
             done.pop()  # the largest whole piece keeps the host label
@@ -468,6 +464,24 @@ class _State:
             self.size[host] -= len(piece)
             labels.append(new)
         return labels
+
+
+def _touching_groups(seeds: list[int], ptr: list[int], nb: list[int]) -> list[list[int]]:
+    """The seeds grouped by direct contacts among themselves (set operations do the scanning)."""
+    remaining = set(seeds)
+    groups = []
+    while remaining:
+        group = [remaining.pop()]
+        frontier = group[:]
+        while frontier and remaining:
+            box = frontier.pop()
+            hit = remaining.intersection(nb[ptr[box] : ptr[box + 1]])
+            if hit:
+                remaining -= hit
+                group.extend(hit)
+                frontier.extend(hit)
+        groups.append(group)
+    return groups
 
 
 def by_level(
