@@ -85,8 +85,24 @@ def sweep_solid(
         # Work on the boxes numbered by their bottoms: boxes that meet then
         # sit close in memory, which keeps large models in cache.
         perm = np.argsort(boxes[:, 0, axis], kind="stable")
-        result = _sweep(boxes[perm], axis, trace, trace_labels, progress, perm.tolist())
-        return _renumbered(result, perm.tolist())
+        ordered = boxes[perm]
+        pairs, dims = touching_pairs(ordered)
+        # A box that touches no other is a component from its bottom to its
+        # top: a minimum, a maximum and one arc, made with numpy.  The others
+        # are swept as a model of their own (all boxes when tracing, since
+        # steps count every component).
+        touched = np.ones(len(boxes), bool)
+        if not trace:
+            touched[:] = False
+            touched[pairs.ravel()] = True
+        kept = np.flatnonzero(touched)
+        number = np.cumsum(touched) - 1
+        original = perm[kept].tolist()
+        result = _sweep(
+            ordered[kept], number[pairs], dims, axis, trace, trace_labels, progress, original
+        )
+        _add_lone_boxes(result.graph, boxes[perm[~touched]], axis)
+        return _renumbered(result, original)
     finally:
         if paused:
             gc.enable()
@@ -107,27 +123,30 @@ def _renumbered(result: SweepResult, original: list[int]) -> SweepResult:
     return result
 
 
-def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> SweepResult:
+def _add_lone_boxes(raw: RawGraph, boxes: np.ndarray, axis: int) -> None:
+    """A minimum, a maximum and the arc between them for each of ``boxes``."""
+    count, first = len(boxes), len(raw.heights)
+    heights = np.concatenate([boxes[:, 0, axis], boxes[:, 1, axis]])
+    points = np.tile((boxes[:, 0, :] + boxes[:, 1, :]) / 2, (2, 1))
+    points[:, axis] = heights
+    bottom = first + np.arange(count)
+    raw.heights = np.concatenate([raw.heights, heights])
+    raw.points = np.concatenate([raw.points, points])
+    raw.arcs = np.concatenate([raw.arcs, np.stack([bottom, bottom + count], axis=1)])
+
+
+def _sweep(
+    boxes, pairs, dims, axis, trace, trace_labels, progress, original: list[int]
+) -> SweepResult:
     n = len(boxes)
-    pairs, dims = touching_pairs(boxes)
     indptr, neighbours = adjacency(n, pairs[dims >= 2])
     ptr, nb = indptr.tolist(), neighbours.tolist()
     low, high = boxes[:, 0, axis], boxes[:, 1, axis]
-    # A box that touches no other is a component from its bottom to its top:
-    # a minimum, a maximum and one arc, made with numpy.  The loop below sees
-    # only the others (all of them when tracing, whose steps count every box).
-    swept = np.ones(n, bool)
-    if not trace:
-        swept[:] = False
-        swept[pairs.ravel()] = True
-    alone = np.flatnonzero(~swept)
-    low, high = low[swept], high[swept]
-    swept_box = np.flatnonzero(swept)
     levels = np.unique(np.concatenate([low, high]))
     start_level = np.searchsorted(levels, low)
     end_level = np.searchsorted(levels, high)
-    start_order, start_bounds = by_level(start_level, len(levels), swept_box)
-    end_order, end_bounds = by_level(end_level, len(levels), swept_box)
+    start_order, start_bounds = by_level(start_level, len(levels))
+    end_order, end_bounds = by_level(end_level, len(levels))
     weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, levels)
     centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
     heights = levels.tolist()
@@ -262,21 +281,11 @@ def _sweep(boxes, axis, trace, trace_labels, progress, original: list[int]) -> S
 
         open_slab_queries = _check_slabs(open_slab_queries, weak, level, heights, label, found_weak)
     # Nodes and arcs as arrays: millions of tuples would cost seconds.
-    first_alone = len(node_box)
-    node_box = np.concatenate([np.asarray(node_box, np.int64), alone, alone])
-    node_height = np.concatenate(
-        [np.asarray(node_height, np.float64), boxes[alone, 0, axis], boxes[alone, 1, axis]]
-    )
-    points = centre[node_box]
+    node_height = np.asarray(node_height, np.float64)
+    points = centre[np.asarray(node_box, np.int64)].reshape(-1, 3)
     points[:, axis] = node_height
-    alone_bottom = first_alone + np.arange(len(alone))
-    raw.arcs = np.concatenate(
-        [
-            np.asarray(raw.arcs, np.int64).reshape(-1, 2),
-            np.stack([alone_bottom, alone_bottom + len(alone)], axis=1),
-        ]
-    )
     raw.heights, raw.points = node_height, points
+    raw.arcs = np.asarray(raw.arcs, np.int64).reshape(-1, 2)
     return SweepResult(raw, found_weak, steps)
 
 
@@ -484,16 +493,11 @@ def _touching_groups(seeds: list[int], ptr: list[int], nb: list[int]) -> list[li
     return groups
 
 
-def by_level(
-    level_of_box: np.ndarray, count: int, box: np.ndarray | None = None
-) -> tuple[list[int], list[int]]:
-    """Boxes ordered by level index (box order within a level), and each level's bounds.
-
-    ``box`` numbers the entries of ``level_of_box`` when they are not 0, 1, ...
-    """
+def by_level(level_of_box: np.ndarray, count: int) -> tuple[list[int], list[int]]:
+    """Boxes ordered by level index (box order within a level), and each level's bounds."""
     order = np.argsort(level_of_box, kind="stable")
     bounds = np.searchsorted(level_of_box[order], np.arange(count + 1))
-    return (order if box is None else box[order]).tolist(), bounds.tolist()
+    return order.tolist(), bounds.tolist()
 
 
 @dataclass
