@@ -51,6 +51,16 @@ def test_contacts_found_slab_by_slab(boxes, axis, stretch, budget):
         assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
 
 
+@settings(max_examples=200)
+@given(models("half", max_boxes=20), st.integers(0, 2), st.integers(1, 40))
+def test_contacts_of_boxes_sorted_on_an_axis(boxes, axis, budget):
+    """Boxes sorted by their bottoms (as the sweep hands them over) are cut along that axis."""
+    boxes = boxes[np.argsort(boxes[:, 0, axis], kind="stable")]
+    assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+    with _slab_entries(budget):
+        assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+
+
 @contextmanager
 def _slab_entries(budget):
     saved, contacts._SLAB_ENTRIES = contacts._SLAB_ENTRIES, budget
