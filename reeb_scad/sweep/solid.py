@@ -101,7 +101,7 @@ def sweep_solid(
         result = _sweep(
             ordered[kept], number[pairs], dims, axis, trace, trace_labels, progress, original
         )
-        _add_lone_boxes(result.graph, boxes[perm[~touched]], axis)
+        _add_lone_boxes(result.graph, ordered[~touched], axis)
         return _renumbered(result, original)
     finally:
         if paused:
