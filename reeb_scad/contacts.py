@@ -67,7 +67,7 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _slab_axes(boxes: np.ndarray) -> tuple[int, int, int] | None:
-    """The axes with first one along which the boxes' lower corners are sorted, if any."""
+    """The three axes, first one along which the boxes' lower corners are sorted; else None."""
     for axis in (2, 0, 1):
         bottoms = boxes[:, 0, axis]
         if (bottoms[1:] >= bottoms[:-1]).all():

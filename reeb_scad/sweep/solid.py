@@ -392,9 +392,9 @@ class _State:
 
         Searches start from the ended boxes' active neighbours (one search
         for neighbours touching each other) and take one step each in turn;
-        searches that meet merge.  When at most one merged
-        search is still running, the others are whole components: they get
-        new labels, and the one still running keeps ``host`` unexplored.
+        searches that meet merge.  When at most one merged search is still
+        running, the others are whole components: they get new labels, and
+        the one still running keeps ``host`` unexplored.
         Which search owns a box is kept in per-box lists stamped with a
         generation number, so nothing needs clearing between calls.
         """
