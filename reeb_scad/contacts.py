@@ -169,16 +169,12 @@ def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray
     lo, hi = lo[::stride], hi[::stride]
     extent = hi - lo
     base = np.maximum(np.median(extent, axis=0), np.maximum(span, 1.0) * 1e-9)
-    best, best_cost = base, np.inf
-    for factor in (0.5, 1.0, 2.0, 4.0, 8.0):
-        cell = base * factor
-        spans = np.floor((hi - origin) / cell) - np.floor((lo - origin) / cell) + 1
-        entries = float(spans.prod(axis=1).sum()) * stride
-        cells = float(np.prod(np.floor(span / cell) + 1))
-        cost = entries + entries * entries / (2 * min(cells, entries))
-        if cost < best_cost:
-            best, best_cost = cell, cost
-    return best
+    cells = base * np.array([0.5, 1.0, 2.0, 4.0, 8.0])[:, None, None]  # (candidate, 1, axis)
+    spans = np.floor((hi - origin) / cells) - np.floor((lo - origin) / cells) + 1
+    entries = spans.prod(axis=2).sum(axis=1) * stride
+    occupied = (np.floor(span / cells[:, 0]) + 1).prod(axis=1)
+    cost = entries + entries * entries / (2 * np.minimum(occupied, entries))
+    return cells[int(np.argmin(cost)), 0]
 
 
 def _empty() -> tuple[np.ndarray, np.ndarray]:
