@@ -68,11 +68,11 @@ def build_graph(
     heights = np.asarray(raw.heights, dtype=np.float64)
     points = np.asarray(raw.points, dtype=np.float64).reshape(-1, 3)
     kept = np.nonzero(keep)[0]
-    order = kept[np.lexsort((points[kept, 2], points[kept, 1], points[kept, 0], heights[kept]))]
+    order = _height_order(heights, points, kept)
     number = np.full(count, -1, np.int64)
     number[order] = np.arange(len(order))
     arcs = number[arcs]
-    arcs = arcs[np.lexsort((arcs[:, 1], arcs[:, 0]))] if len(arcs) else arcs
+    arcs = arcs[np.argsort(arcs[:, 0] * len(order) + arcs[:, 1], kind="stable")]
     down = np.bincount(arcs[:, 1], minlength=len(order)) if len(arcs) else np.zeros(len(order), int)
     up = np.bincount(arcs[:, 0], minlength=len(order)) if len(arcs) else np.zeros(len(order), int)
     graph = nx.MultiDiGraph(axis=axis, domain=domain, method=method)
@@ -90,6 +90,25 @@ def build_graph(
         if paused:
             gc.enable()
     return graph
+
+
+def _height_order(heights: np.ndarray, points: np.ndarray, kept: np.ndarray) -> np.ndarray:
+    """``kept`` sorted by height, then x, y, z, then number.
+
+    One sort by height; only runs of equal heights are sorted again by point
+    (a full four-key sort costs several times more on millions of nodes).
+    """
+    order = kept[np.argsort(heights[kept], kind="stable")]
+    h = heights[order]
+    same = h[1:] == h[:-1]
+    tied = np.zeros(len(order), bool)
+    tied[1:] = same
+    tied[:-1] |= same
+    if tied.any():
+        runs = order[tied]  # in height order, each run in number order
+        p = points[runs]
+        order[tied] = runs[np.lexsort((p[:, 2], p[:, 1], p[:, 0], heights[runs]))]
+    return order
 
 
 def _fill(graph: nx.MultiDiGraph, attributes: list[dict], arcs: list[list[int]]) -> None:
