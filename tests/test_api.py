@@ -101,3 +101,19 @@ def test_graph_is_what_networkx_builds_itself():
         assert dict(graph.pred) == dict(again.pred) and dict(graph.succ) == dict(again.succ)
         graph.add_edge(0, 1)  # and it stays an ordinary, mutable networkx graph
         assert graph.number_of_edges() == again.number_of_edges() + 1
+
+
+def test_nodes_are_numbered_by_height_then_point():
+    """Numbering sorts by height, ties by x, y, z, then by the method's own order."""
+    from reeb_scad.graph import RawGraph, build_graph
+
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        n = int(rng.integers(1, 30))
+        heights = rng.integers(0, 4, n).astype(float)
+        points = rng.integers(0, 2, (n, 3)).astype(float)
+        raw = RawGraph(heights, points, np.empty((0, 2), np.int64))
+        graph = build_graph(raw, axis="z", domain="solid", method="sweep")
+        expected = np.lexsort((np.arange(n), *points.T[::-1], heights))
+        got = [(d["height"], d["x"], d["y"], d["z"]) for _, d in sorted(graph.nodes(data=True))]
+        assert got == [(heights[i], *points[i]) for i in expected]
