@@ -4,10 +4,17 @@
 
 Each measurement runs in its own process (bench/worker.py), so peak memory
 is the method's own and a slow method cannot hold up the rest.  A run under
-10 s is repeated three times and the median kept.  A method is not run at a
+10 s is repeated three times and the median kept (and a call under 0.1 s is
+repeated within its run, as timeit does).  A method is not run at a
 size where its measured growth predicts more than 60 s.  Results go to
 bench/results.md (a table, each time as a ratio to the sweep's, and the
 targets) and bench/scaling.png (log-log).
+
+Before any timing, a few GB of memory are written once and freed.  On a
+virtual machine whose host backs the guest's memory lazily (this one does)
+the first touch of each page after boot costs about 3 ms per MB, ten times a
+normal page fault; without this the first large run of the bench, whichever
+method it is, would pay for the whole machine's memory.
 """
 
 from __future__ import annotations
@@ -41,6 +48,7 @@ LABELS = {
     "vtk": "VTK ReebGraphFilter on the mesh",
 }
 LIMIT = 60.0  # seconds: do not start a run predicted to take longer
+WARM_GB = 6  # memory touched once before timing: more than any run's peak
 TIMEOUT = 180.0
 
 
@@ -84,6 +92,14 @@ def measure(method: str, family: str, n: int) -> dict:
         "peak_mb": max(r["peak_mb"] for r in runs),
         "runs": len(runs),
     }
+
+
+def warm_memory(gigabytes: float) -> float:
+    """Write ``gigabytes`` of memory once in a child process; seconds it took."""
+    code = f"import numpy as np; np.ones(int({gigabytes} * 2**30) // 8)"
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], check=True)
+    return time.perf_counter() - start
 
 
 def predicted(history: list[tuple[int, float]], n: int) -> float:
@@ -148,6 +164,8 @@ def main() -> None:
     methods = [m for m in METHODS if available(m)]
     missing = [m for m in METHODS if m not in methods]
     results: dict[tuple[str, str, int], dict] = {}
+    warm = warm_memory(WARM_GB)
+    print(f"bench: {WARM_GB} GB of memory touched once in {warm:.1f} s", file=sys.stderr)
     started = time.perf_counter()
     for family in args.families:
         for method in methods:
@@ -184,10 +202,13 @@ def format_report(results, methods, missing, end_to_end, families) -> str:
         "",
         f"Measured in one run of `make bench` on {os.cpu_count()} cores (a shared, noisy machine):",
         "wall time of the method alone (models are built first), median of 3 runs where a",
-        "run takes under 10 s, peak memory of the worker process, and in brackets each time",
+        "run takes under 10 s (a call under 0.1 s is repeated within its run for 0.5 s and",
+        "the median call kept), peak memory of the worker process, and in brackets each time",
         "as a ratio to the sweep's at the same size.  'sweep' is `reeb_scad.reeb_graph`, which",
         "includes building the networkx graph users get; 'sweep, graph as arrays' is the sweep",
         "alone (`sweep_solid`).  The mesh peers are timed on a mesh made before the clock starts.",
+        f"Before timing, {WARM_GB} GB of memory were written once, so that no run pays the",
+        "virtual machine's first touch of its pages (about 3 ms per MB, once per boot).",
         "",
     ]
     if missing:

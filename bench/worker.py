@@ -99,16 +99,37 @@ def _peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+SHORT = 0.1  # seconds: a call this short is repeated, as timeit does, and the median kept
+REPEAT_FOR = 0.5  # seconds of repeated calls
+REPEAT_MAX = 50
+
+
+def timed(job) -> tuple[float, int]:
+    """Seconds per call of ``job`` and the number of calls timed.
+
+    One call, unless it takes under SHORT: then calls are repeated for about
+    REPEAT_FOR seconds and the median kept, since a single call of a few
+    milliseconds is mostly timer and scheduler noise on a shared machine.
+    """
+    start = time.perf_counter()
+    job()
+    times = [time.perf_counter() - start]
+    if times[0] < SHORT:
+        while sum(times) < REPEAT_FOR and len(times) < REPEAT_MAX:
+            start = time.perf_counter()
+            job()
+            times.append(time.perf_counter() - start)
+    times.sort()
+    return times[len(times) // 2], len(times)
+
+
 def main() -> None:
     method, family, n = sys.argv[1], sys.argv[2], int(sys.argv[3])
     run(method, FAMILIES[family](2))()  # warm up: imports and first calls stay off the clock
     boxes = FAMILIES[family](n)
-    job = run(method, boxes)
-    start = time.perf_counter()
-    job()
-    seconds = time.perf_counter() - start
+    seconds, calls = timed(run(method, boxes))
     peak_mb = _peak_mb()
-    print(json.dumps({"seconds": seconds, "peak_mb": peak_mb, "boxes": len(boxes)}))
+    print(json.dumps({"seconds": seconds, "calls": calls, "peak_mb": peak_mb, "boxes": len(boxes)}))
 
 
 if __name__ == "__main__":
