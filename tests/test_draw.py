@@ -106,6 +106,17 @@ def test_figure1_shows_both_routes():
     assert len(svg_ids(svg, "-node-")) == 8  # two graphs of four nodes
 
 
+def test_figures_are_the_same_bytes_every_time():
+    """Regenerated figures differ only where the drawing does: no date, no random ids."""
+    model = load("torus")
+    first, second = (figures.render(figures.figure1(model, Y).figure, "svg") for _ in range(2))
+    assert first == second
+    assert b"<dc:date>" not in first
+    assert figures.render(figures.figure1(model, Y).figure, "png") == figures.render(
+        figures.figure1(model, Y).figure, "png"
+    )
+
+
 def test_figure8_has_a_row_per_critical_height():
     model = load("torus")
     steps = trace_steps(model, Y)

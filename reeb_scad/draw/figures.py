@@ -46,8 +46,17 @@ class Figure:
 
 
 def render(fig, fmt: str, dpi: int = 110) -> bytes:
+    """The figure as ``fmt`` bytes, the same bytes every time for the same drawing.
+
+    No creation date, and SVG ids made from a fixed salt instead of a random
+    one, so that regenerated figures differ only where the drawing does.
+    """
+    import matplotlib
+
     buffer = io.BytesIO()
-    fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches="tight")
+    metadata = {"Date": None} if fmt in ("svg", "pdf") else None
+    with matplotlib.rc_context({"svg.hashsalt": "reeb-scad"}):
+        fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches="tight", metadata=metadata)
     return buffer.getvalue()
 
 
