@@ -73,8 +73,8 @@ def build_graph(
     number[order] = np.arange(len(order))
     arcs = number[arcs]
     arcs = arcs[np.argsort(arcs[:, 0] * len(order) + arcs[:, 1], kind="stable")]
-    down = np.bincount(arcs[:, 1], minlength=len(order)) if len(arcs) else np.zeros(len(order), int)
-    up = np.bincount(arcs[:, 0], minlength=len(order)) if len(arcs) else np.zeros(len(order), int)
+    down = np.bincount(arcs[:, 1], minlength=len(order))
+    up = np.bincount(arcs[:, 0], minlength=len(order))
     graph = nx.MultiDiGraph(axis=axis, domain=domain, method=method)
     paused = gc.isenabled()
     gc.disable()  # millions of attribute dicts, no cycles
@@ -107,7 +107,7 @@ def _height_order(heights: np.ndarray, points: np.ndarray, kept: np.ndarray) -> 
     if tied.any():
         runs = order[tied]  # in height order, each run in number order
         p = points[runs]
-        order[tied] = runs[np.lexsort((p[:, 2], p[:, 1], p[:, 0], heights[runs]))]
+        order[tied] = runs[np.lexsort((p[:, 2], p[:, 1], p[:, 0], h[tied]))]
     return order
 
 
