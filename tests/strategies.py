@@ -98,3 +98,28 @@ def _dec(value: Fraction) -> str:
         return sign + digits
     digits = digits.rjust(places + 1, "0")
     return f"{sign}{digits[:-places]}.{digits[-places:]}"
+
+
+@st.composite
+def framed_boxes(draw, max_frames: int = 4, max_cubes: int = 8):
+    """Square frames (four bars round a hole) of random sizes and heights, with cubes among them.
+
+    Holes in cross-sections are rare in :func:`exact_boxes`; here most
+    cross-sections have some, large and small, opened, closed and split as
+    frames and cubes start and end.  Integer coordinates, so contacts are exact.
+    """
+    boxes = []
+    for _ in range(draw(st.integers(1, max_frames))):
+        x, y, z = (draw(st.integers(0, 6)) for _ in range(3))
+        w, h, t = draw(st.integers(3, 7)), draw(st.integers(3, 7)), draw(st.integers(1, 2))
+        bottom, top = z, z + t
+        boxes += [
+            ((x, y, bottom), (x + w, y + 1, top)),
+            ((x, y + h - 1, bottom), (x + w, y + h, top)),
+            ((x, y, bottom), (x + 1, y + h, top)),
+            ((x + w - 1, y, bottom), (x + w, y + h, top)),
+        ]
+    for _ in range(draw(st.integers(0, max_cubes))):
+        x, y, z = draw(st.integers(0, 10)), draw(st.integers(0, 10)), draw(st.integers(0, 7))
+        boxes.append(((x, y, z), (x + draw(st.integers(1, 2)), y + draw(st.integers(1, 2)), z + 1)))
+    return np.array(boxes, float)

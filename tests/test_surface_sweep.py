@@ -16,7 +16,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oracle import same_graph, signature
 from peers import cereeberus_graph
-from strategies import exact_boxes, models, no_thin_contacts, to_array
+from strategies import exact_boxes, framed_boxes, models, no_thin_contacts, to_array
 from surface_oracle import surface_oracle_graph
 
 import reeb_scad
@@ -147,6 +147,18 @@ def test_windows_around_events_match_surface_oracle(margin, boxes, axis):
         _agrees_with_oracle(boxes, axis)
 
 
+@pytest.mark.parametrize("margin", [1e-3, 0.25, 1.0])
+@settings(max_examples=100)
+@given(boxes=framed_boxes(), axis=AXIS)
+def test_windows_round_holes_match_surface_oracle(margin, boxes, axis):
+    """Frames and cubes, every group in a window first: loops of holes and outer loops
+    reach the window's edge, and the window grows round the holes."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
+        patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
+        _agrees_with_oracle(boxes, axis)
+
+
 def _agrees_with_peers(boxes, axis):
     ours = reeb_scad.reeb_graph(boxes, axis, domain="surface")
     mesh = mesh_boxes(boxes).mesh
@@ -238,7 +250,7 @@ def test_a_hole_filled_in_a_big_plate_is_settled_in_a_window(monkeypatch):
 
     def recording(groups):
         results = compute(groups)
-        used.extend(g[2] is not None and not r[3] for g, r in zip(groups, results))
+        used.extend(g[2] is not None and not r.crossing for g, r in zip(groups, results))
         return results
 
     monkeypatch.setattr(surface_sweep, "level_structures", recording)
@@ -247,3 +259,65 @@ def test_a_hole_filled_in_a_big_plate_is_settled_in_a_window(monkeypatch):
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
     # The hole's wall ends where the filler's bottom closes it: a maximum at z=1.
     assert (1.0, MAX, 1, 0) in signature(graph)
+
+
+def test_outer_loops_reaching_the_window_edge_are_named_by_their_lowest_corner(monkeypatch):
+    """A cube set against a long bar's side: both outer loops leave the window around it."""
+    bars = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(30)]
+    boxes = np.array(bars + [[[14, 1, 1], [15, 2, 3]]], float)
+    named = []
+    outer_loops = surface_sweep._outer_loops
+
+    def recording(*args):
+        result = outer_loops(*args)
+        named.append(result is not None)
+        return result
+
+    monkeypatch.setattr(surface_sweep, "_outer_loops", recording)
+    graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
+    assert any(named)
+    assert same_graph(graph, surface_oracle_graph(boxes, 2))
+    assert same_graph(graph, reeb_scad.reeb_graph(boxes, "z"))  # no holes: as the solid
+
+
+def test_a_hole_reaching_the_window_edge_widens_the_window(monkeypatch):
+    """A ring of bars round a big hole, a cube set on its inner side at z=1.
+
+    The window round the cube cuts the hole's loop, so the window grows
+    round the hole's bounding box; the ring's outer side stays outside.
+    """
+    ring = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(20)]
+    ring += [[[i, 19, 0], [i + 1, 20, 2]] for i in range(20)]
+    ring += [[[0, j, 0], [1, j + 1, 2]] for j in range(1, 19)]
+    ring += [[[19, j, 0], [20, j + 1, 2]] for j in range(1, 19)]
+    boxes = np.array(ring + [[[9, 1, 1], [10, 2, 3]]], float)
+    grown = []
+    around_holes = surface_sweep._around_holes
+
+    def recording(*args):
+        window = around_holes(*args)
+        grown.append(window)
+        return window
+
+    monkeypatch.setattr(surface_sweep, "_around_holes", recording)
+    graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
+    assert len(grown) == 1
+    lo, hi = grown[0]
+    assert (lo < 1).all() and (hi > 19).all() and not (hi >= 20).all()
+    assert same_graph(graph, surface_oracle_graph(boxes, 2))
+
+
+def test_hole_bounds_find_the_boxes_crossing_a_window_edge():
+    holes = surface_sweep.HoleBounds()
+    for i in range(40):  # past the first array's rows
+        holes.add((i, 0, 11), (i, 0, i + 1, 1))
+    for i in range(0, 40, 2):
+        holes.discard((i, 0, 11))
+    holes.discard((99, 0, 11))  # not there: nothing happens
+    crossing = holes.crossing(np.array([3.5, -1.0]), np.array([9.5, 2.0]))
+    # Odd i only: 5 and 7 lie inside, 3 crosses the left edge, 9 the right.
+    assert sorted(crossing[:, 0].tolist()) == [3.0, 9.0]
+    holes.add((100, 0, 11), (5.0, 0.0, 6.0, 1.0))
+    assert (
+        len(holes.crossing(np.array([5.0, -1.0]), np.array([9.5, 2.0]))) == 3
+    )  # 5 and the new one touch the edge, 9 crosses it

@@ -12,12 +12,40 @@ cell array (an atlas), with an empty border between blocks.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from reeb_scad.connectivity import label_components
 from reeb_scad.sweep.fans import CORNER_TABLE, FAN_TABLE, LAYER_TABLE
 
 ATLAS_CELLS = 2_000_000  # cells per atlas (about 60 MB of work arrays)
+
+# Four times a 2x2 block's share of the Euler characteristic of the inside
+# cells, which connect through edges only: one cell inside (a convex corner)
+# +1, three (a concave corner) -1, two diagonal ones (two convex corners) +2.
+EULER_WEIGHT = np.array([0, 1, 1, 0, 1, 2, 0, -1, 1, 0, 2, -1, 0, -1, -1, 0], np.int64)
+
+
+@dataclass
+class Level:
+    """The loops and level components of one group at one height.
+
+    ``keys[s]`` are the keys of the loops below (s = 0) and above (s = 1),
+    ``bounds[s]`` their bounding boxes ``(x0, y0, x1, y1)``; ``components``
+    maps a level component's label to the indices of its loops below and
+    above and a point of it.  In a window, only loops meeting the faces are
+    listed, and those reaching the window's edge are in ``crossing`` instead,
+    as ``(side, component label, key found in the window)``: the window does
+    not show which loop they are.  ``euler_change`` is the Euler
+    characteristic of the cross-section above minus that below.
+    """
+
+    keys: tuple[list, list] = field(default_factory=lambda: ([], []))
+    bounds: tuple[list, list] = field(default_factory=lambda: ([], []))
+    components: dict = field(default_factory=dict)
+    crossing: list = field(default_factory=list)
+    euler_change: int = 0
 
 
 def level_structure(below: np.ndarray, above: np.ndarray):
@@ -28,16 +56,15 @@ def level_structure(below: np.ndarray, above: np.ndarray):
     loop, and per level component the indices of its loops below, of its loops
     above, and a point of it in the plane.
     """
-    return level_structures([(below, above, None)])[0][:3]
+    level = level_structures([(below, above, None)])[0]
+    return level.keys[0], level.keys[1], list(level.components.values())
 
 
-def level_structures(groups: list[tuple]) -> list:
-    """:func:`level_structure` of many groups ``(below, above, window)``, computed together.
+def level_structures(groups: list[tuple]) -> list[Level]:
+    """The :class:`Level` of many groups ``(below, above, window)``, computed together.
 
     With a window ``(lo, hi)`` the rectangles are clipped to it: only the level
-    components with faces are returned, and the fourth item of the result
-    says whether one of them has a loop reaching the window's edge (then the
-    result is not to be used).
+    components with faces are returned.
     """
     results: list = [None] * len(groups)
     # Each group's cells form a block of rows of one array (an atlas) as wide
@@ -118,6 +145,9 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
     code_a, code_b = code_a[vp, vq], code_b[vp, vq]
     m = len(vp)
     vertex_group = np.searchsorted(row0, vp, side="right") - 1
+    euler4 = np.bincount(
+        vertex_group, EULER_WEIGHT[code_b] - EULER_WEIGHT[code_a], minlength=count
+    ).astype(np.int64)
     x = xs[x_first[vertex_group] + vp - row0[vertex_group]]
     y = ys[y_first[vertex_group] + vq]
 
@@ -154,23 +184,28 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
         )
     faced = set(level_label[slots[:, :4][fans[:, :4] >= 0]].tolist())
 
-    keys: list[list[list]] = [[[], []] for _ in range(count)]
-    comps: list[dict] = [{} for _ in range(count)]
-    failed = [False] * count
+    levels = [Level(euler_change=int(e) // 4) for e in euler4.tolist()]
     windowed = [groups[i][2] is not None for i in chunk]
-    for s, (loop_keys, loop_level, loop_group, loop_edge) in enumerate(sides):
-        for key, comp, g, edge in zip(
-            loop_keys, loop_level.tolist(), loop_group.tolist(), loop_edge.tolist()
+    for s, (loop_keys, loop_level, loop_group, loop_edge, loop_bounds) in enumerate(sides):
+        for key, comp, g, edge, bound in zip(
+            loop_keys, loop_level.tolist(), loop_group.tolist(), loop_edge.tolist(), loop_bounds
         ):
+            level = levels[g]
             if windowed[g]:
                 if comp not in faced:
                     continue  # a loop no face meets: it goes through t unchanged
-                failed[g] = failed[g] or edge
-            entry = comps[g].setdefault(comp, ([], [], key[:2]))
-            entry[s].append(len(keys[g][s]))
-            keys[g][s].append(key)
+                if edge:
+                    level.components.setdefault(comp, ([], [], None))
+                    level.crossing.append((s, comp, key))
+                    continue
+            entry = level.components.setdefault(comp, ([], [], key[:2]))
+            if entry[2] is None:
+                level.components[comp] = entry = (entry[0], entry[1], key[:2])
+            entry[s].append(len(level.keys[s]))
+            level.keys[s].append(key)
+            level.bounds[s].append(bound)
     for g, index in enumerate(chunk):
-        results[index] = (keys[g][0], keys[g][1], list(comps[g].values()), failed[g])
+        results[index] = levels[g]
 
 
 def _cells(i0, i1, j0, j1, nx_: int, ny_: int) -> np.ndarray:
@@ -198,7 +233,8 @@ class _Labels:
 def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_edge):
     """Each loop's key (lowest corner, cells bounded there), level component and group.
 
-    Also whether the loop has a corner on its group's window edge.
+    Also whether the loop has a corner on its group's window edge, and its
+    bounding box.
     """
     rows, labels, masks = [], [], []
     corner = CORNER_TABLE[code]
@@ -212,11 +248,19 @@ def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_e
     rows, wall, mask = np.concatenate(rows), np.concatenate(labels), np.concatenate(masks)
     if len(wall) == 0:
         none = np.empty(0, np.int64)
-        return [], none, none, none.astype(bool)
+        return [], none, none, none.astype(bool), []
     _, loop = np.unique(loop_label[wall], return_inverse=True)
     order = np.lexsort((mask, y[rows], x[rows], loop))
     first = order[np.r_[True, loop[order][1:] != loop[order][:-1]]]
     keys = list(zip(x[rows[first]].tolist(), y[rows[first]].tolist(), mask[first].tolist()))
     edge = np.zeros(len(first), bool)
     np.logical_or.at(edge, loop, on_edge[rows])
-    return keys, level_label[wall[first]], vertex_group[rows[first]], edge
+    count = len(first)
+    x0, y0 = np.full(count, np.inf), np.full(count, np.inf)
+    x1, y1 = np.full(count, -np.inf), np.full(count, -np.inf)
+    np.minimum.at(x0, loop, x[rows])
+    np.minimum.at(y0, loop, y[rows])
+    np.maximum.at(x1, loop, x[rows])
+    np.maximum.at(y1, loop, y[rows])
+    bounds = list(zip(x0.tolist(), y0.tolist(), x1.tolist(), y1.tolist()))
+    return keys, level_label[wall[first]], vertex_group[rows[first]], edge, bounds

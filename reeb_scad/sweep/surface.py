@@ -23,8 +23,14 @@ regular and passes the arc on.
 
 In a big group most loops do not meet the faces at t; the group is first
 computed in a window around the boxes that start or end there, which is
-exact when every loop meeting those faces closes inside it, and computed
-whole otherwise.
+exact when every loop meeting those faces closes inside it.  A loop that
+reaches the window's edge is named without being followed when it is the
+outer loop of a component of the cross-section: that loop's lowest corner
+is the lowest corner of the component's rectangles.  Holes are told apart
+by their bounding boxes, kept for every live hole, and by the count of holes
+the Euler characteristic gives; where a hole's loop may reach the edge, the
+window grows round the holes' bounding boxes, and the group is computed
+whole only when the window would hold it all.
 """
 
 from __future__ import annotations
@@ -33,9 +39,11 @@ import gc
 
 import numpy as np
 
+from reeb_scad.connectivity import label_components
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
-from reeb_scad.sweep.levels import ATLAS_CELLS, level_structures
+from reeb_scad.sweep.fans import NW, SE, SW
+from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
 from reeb_scad.sweep.solid import by_level
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
@@ -81,6 +89,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
 
     raw = RawGraph()
     live: dict[tuple, int] = {}  # loop key -> the node its arc leaves from
+    hole_bounds = HoleBounds()  # of the live holes' loops
     seen = [-1] * n
 
     def point(x: float, y: float, t: float) -> tuple[float, float, float]:
@@ -93,14 +102,11 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
     # made, event by event.
     events: list[tuple[float, int | None, int]] = []  # (height, lone box, group index)
     groups: list[tuple] = []  # (rectangles below, above, window or None)
-    whole: dict[int, tuple] = {}  # a windowed group's rectangles, in case the window fails
+    whole: dict[int, tuple] = {}  # a windowed group's rectangles and boxes
     work = 0
 
     def flush() -> None:
         structures = level_structures(groups)
-        retry = [i for i, result in enumerate(structures) if result[3]]
-        for i, result in zip(retry, level_structures([whole[i] for i in retry])):
-            structures[i] = result
         for t, seed, index in events:
             if seed is not None:  # a box on its own: a rectangle's loop starts or ends
                 x, y = corner[seed]
@@ -112,9 +118,33 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
                 else:
                     raw.arcs.append((live.pop(key), node))
                 continue
-            below_keys, above_keys, components, _ = structures[index]
+            level = structures[index]
+            if level.crossing:
+                full, members = whole[index]
+                layers = [
+                    in_plane(members[low_a[members] < t]),
+                    in_plane(members[high_a[members] > t]),
+                ]
+                named = _outer_loops(level, groups[index][2], layers, hole_bounds)
+                if named is None:
+                    wider = _around_holes(groups[index][2], hole_bounds, rects[members])
+                    if wider is not None:
+                        g_low, g_high = low_a[members], high_a[members]
+                        clipped = _clipped(rects[members], g_low, g_high, t, *wider)
+                        if clipped is not None:
+                            level = level_structures([clipped])[0]
+                            named = level
+                            if level.crossing:
+                                named = _outer_loops(level, wider, layers, hole_bounds)
+                level = named or level_structures([full])[0]
+            below_keys, above_keys = level.keys
             leaving = [live.pop(key) for key in below_keys]
-            for below, above, (x, y) in components:
+            for key in below_keys:
+                hole_bounds.discard(key)
+            for key, bound in zip(above_keys, level.bounds[1]):
+                if key[2] != NE_MASK:
+                    hole_bounds.add(key, bound)
+            for below, above, (x, y) in level.components.values():
                 if len(below) == 1 and len(above) == 1:
                     live[above_keys[above[0]]] = leaving[below[0]]
                     continue
@@ -125,6 +155,18 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
         events.clear()
         groups.clear()
         whole.clear()
+
+    def in_plane(layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The rectangles of the boxes ``layer``, and their components (through area)."""
+        local = np.full(n, -1)
+        local[layer] = np.arange(len(layer))
+        starts, counts = indptr[layer], indptr[layer + 1] - indptr[layer]
+        total = int(counts.sum())
+        ranges = np.repeat(starts - np.cumsum(counts) + counts, counts) + np.arange(total)
+        other = local[neighbours[ranges]]
+        mine = np.repeat(np.arange(len(layer)), counts)
+        keep = other >= 0
+        return rects[layer], label_components(len(layer), np.stack([mine[keep], other[keep]], 1))
 
     for level, t in enumerate(heights):
         if progress is not None and level % PROGRESS_EVERY == 0:
@@ -149,7 +191,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
                 _windowed(rects[members], g_low, g_high, t) if len(group) >= WINDOW_FROM else None
             )
             if windowed is not None:
-                whole[len(groups)] = full
+                whole[len(groups)] = (full, members)
             groups.append(windowed or full)
             events.append((t, None, len(groups) - 1))
             work += (2 * len(groups[-1][0]) + 2 * len(groups[-1][1]) + 2) ** 2
@@ -169,18 +211,150 @@ WINDOW_FROM = 24  # boxes in a group: smaller groups are cheaper to compute whol
 def _windowed(rects: np.ndarray, low: np.ndarray, high: np.ndarray, t: float):
     """A group's rectangles clipped to a window around the boxes that start or end at t.
 
-    Everything that changes at t (the faces at t) lies inside the window.
-    Loops that meet those faces and close inside the window are found
-    exactly there; if one reaches the window's edge, the whole group is
-    computed instead.  ``None`` when the window would hold the whole group.
+    Everything that changes at t (the faces at t) lies inside the window,
+    away from its edge.  Loops that meet those faces and close inside the
+    window are found exactly there.  ``None`` when the window would hold the
+    whole group.
     """
     changing = rects[(low == t) | (high == t)]
     lo, hi = changing[:, 0].min(axis=0), changing[:, 1].max(axis=0)
     margin = WINDOW_MARGIN * float((hi - lo).max())
-    lo, hi = lo - margin, hi + margin
+    return _clipped(rects, low, high, t, lo - margin, hi + margin)
+
+
+def _clipped(rects, low, high, t, lo, hi):
+    """A group's rectangles clipped to the window ``(lo, hi)``; None if it holds them all."""
     inside = ((rects[:, 0] < hi) & (rects[:, 1] > lo)).all(axis=1)
     if inside.all() and (rects[:, 0] >= lo).all() and (rects[:, 1] <= hi).all():
         return None
     clipped = np.stack([np.maximum(rects[:, 0], lo), np.minimum(rects[:, 1], hi)], axis=1)
     below, above = inside & (low < t), inside & (high > t)
     return clipped[below], clipped[above], (lo, hi)
+
+
+class HoleBounds:
+    """The bounding boxes ``(x0, y0, x1, y1)`` of live holes' loops, by loop key.
+
+    Kept in one array (freed rows reused) so that a window is checked
+    against all of them at once.
+    """
+
+    def __init__(self) -> None:
+        self.rows: dict[tuple, int] = {}
+        self.bounds = np.full((16, 4), np.nan)  # nan rows are free: every comparison fails
+        self.free = list(range(len(self.bounds) - 1, -1, -1))
+
+    def add(self, key: tuple, bound: tuple) -> None:
+        if not self.free:
+            grown = len(self.bounds)
+            self.bounds = np.concatenate([self.bounds, np.full((grown, 4), np.nan)])
+            self.free.extend(range(2 * grown - 1, grown - 1, -1))
+        row = self.rows[key] = self.free.pop()
+        self.bounds[row] = bound
+
+    def discard(self, key: tuple) -> None:
+        row = self.rows.pop(key, None)
+        if row is not None:
+            self.bounds[row] = np.nan
+            self.free.append(row)
+
+    def crossing(self, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+        """The bounding boxes that meet the window ``(lo, hi)`` without lying inside it."""
+        b = self.bounds
+        meets = (b[:, :2] <= hi).all(axis=1) & (b[:, 2:] >= lo).all(axis=1)
+        inside = (b[:, :2] > lo).all(axis=1) & (b[:, 2:] < hi).all(axis=1)
+        return b[meets & ~inside]
+
+
+def _around_holes(window, hole_bounds: HoleBounds, rects: np.ndarray):
+    """The window grown until no live hole's bounding box crosses its edge, or None.
+
+    None when it would hold all of ``rects``, the group's rectangles.
+    """
+    lo, hi = window
+    pad = 0.01 * float((hi - lo).max())
+    g_lo, g_hi = rects[:, 0].min(axis=0), rects[:, 1].max(axis=0)
+    while True:
+        crossing = hole_bounds.crossing(lo, hi)
+        if not len(crossing):
+            return lo, hi
+        lo = np.minimum(lo, crossing[:, :2].min(axis=0) - pad)
+        hi = np.maximum(hi, crossing[:, 2:].max(axis=0) + pad)
+        if (lo <= g_lo).all() and (hi >= g_hi).all():
+            return None
+
+
+def _outer_loops(level: Level, window, layers, hole_bounds: HoleBounds) -> Level | None:
+    """``level`` with its loops that reach the window's edge named, or None.
+
+    Each such loop is taken for the outer loop of the component (in the
+    plane) whose boundary it follows; that loop's key is the component's
+    lowest corner, the lowest corner of its rectangles, found without the
+    loop.  This is right when no hole's loop reaches the window's edge.
+    Below t no live hole's bounding box may cross the edge.  Above t a hole
+    taken for an outer loop would be missing from the count of holes, which
+    is known exactly: a cross-section has as many holes as components less
+    its Euler characteristic.  (A loop is a hole's when it bounds three
+    cells at its lowest corner; an outer loop bounds only the north-east
+    one.  Loops no face meets go through t unchanged and count on both
+    sides, so the loops in ``level`` are enough.)  ``layers`` are the
+    group's rectangles below and above t with their components; ``None``
+    when a check fails.
+    """
+    if len(hole_bounds.crossing(*window)):
+        return None
+    components = [int(labels.max()) + 1 if len(labels) else 0 for _, labels in layers]
+    holes = [sum(key[2] != NE_MASK for key in keys) for keys in level.keys]
+    if holes[1] - holes[0] != components[1] - components[0] - level.euler_change:
+        return None
+
+    lowest = []  # per side: each component's lowest corner
+    for rects, labels in layers:
+        order = np.lexsort((rects[:, 0, 1], rects[:, 0, 0], labels))
+        first = order[np.r_[True, labels[order][1:] != labels[order][:-1]]]
+        lowest.append(rects[first, 0].tolist())
+    parent = {comp: comp for comp in level.components}
+
+    def find(comp: int) -> int:
+        while parent[comp] != comp:
+            comp = parent[comp]
+        return comp
+
+    outer: tuple[dict, dict] = ({}, {})  # per side: outer loop key -> a component it is in
+    for side, comp, (x, y, mask) in level.crossing:
+        rects, labels = layers[side]
+        quadrant = (mask & -mask).bit_length() - 1  # a cell inside the loop at its corner
+        if quadrant in (SW, NW):
+            in_x = (rects[:, 0, 0] < x) & (x <= rects[:, 1, 0])
+        else:
+            in_x = (rects[:, 0, 0] <= x) & (x < rects[:, 1, 0])
+        if quadrant in (SW, SE):
+            in_y = (rects[:, 0, 1] < y) & (y <= rects[:, 1, 1])
+        else:
+            in_y = (rects[:, 0, 1] <= y) & (y < rects[:, 1, 1])
+        cx, cy = lowest[side][labels[int(np.argmax(in_x & in_y))]]
+        key = (cx, cy, NE_MASK)
+        if key in outer[side]:
+            parent[find(comp)] = find(outer[side][key])
+        else:
+            outer[side][key] = comp
+
+    named = Level(keys=(list(level.keys[0]), list(level.keys[1])), euler_change=level.euler_change)
+    named.bounds[0].extend(level.bounds[0])
+    named.bounds[1].extend(level.bounds[1])
+    for comp, (below, above, xy) in level.components.items():
+        root = named.components.setdefault(find(comp), ([], [], xy))
+        root[0].extend(below)
+        root[1].extend(above)
+        if root[2] is None and xy is not None:
+            named.components[find(comp)] = (root[0], root[1], xy)
+    for side in (0, 1):
+        for key, comp in outer[side].items():
+            root = find(comp)
+            entry = named.components[root]
+            entry[side].append(len(named.keys[side]))
+            named.keys[side].append(key)
+            named.bounds[side].append(None)
+            if entry[2] is None:
+                named.components[root] = (entry[0], entry[1], key[:2])
+    return named
