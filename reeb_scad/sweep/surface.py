@@ -102,7 +102,8 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
     # made, event by event.
     events: list[tuple[float, int | None, int]] = []  # (height, lone box, group index)
     groups: list[tuple] = []  # (rectangles below, above, window or None)
-    whole: dict[int, tuple] = {}  # a windowed group's rectangles and boxes
+    whole: dict[int, tuple] = {}  # a windowed group's rectangles whole, and its boxes
+    local = np.full(n, -1)  # a box's index among the boxes of one layer of a group
     work = 0
 
     def flush() -> None:
@@ -120,23 +121,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
                 continue
             level = structures[index]
             if level.crossing:
-                full, members = whole[index]
-                layers = [
-                    in_plane(members[low_a[members] < t]),
-                    in_plane(members[high_a[members] > t]),
-                ]
-                named = _outer_loops(level, groups[index][2], layers, hole_bounds)
-                if named is None:
-                    wider = _around_holes(groups[index][2], hole_bounds, rects[members])
-                    if wider is not None:
-                        g_low, g_high = low_a[members], high_a[members]
-                        clipped = _clipped(rects[members], g_low, g_high, t, *wider)
-                        if clipped is not None:
-                            level = level_structures([clipped])[0]
-                            named = level
-                            if level.crossing:
-                                named = _outer_loops(level, wider, layers, hole_bounds)
-                level = named or level_structures([full])[0]
+                level = settle(level, index, t)
             below_keys, above_keys = level.keys
             leaving = [live.pop(key) for key in below_keys]
             for key in below_keys:
@@ -156,14 +141,29 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
         groups.clear()
         whole.clear()
 
+    def settle(level: Level, index: int, t: float) -> Level:
+        """A windowed group's level with every loop named: in its window, a wider one, or whole."""
+        full, members = whole[index]
+        window = groups[index][2]
+        g_rects, g_low, g_high = rects[members], low_a[members], high_a[members]
+        layers = [in_plane(members[g_low < t]), in_plane(members[g_high > t])]
+        named = _outer_loops(level, window, layers, hole_bounds)
+        if named is None and len(hole_bounds.crossing(*window)):
+            wider = _around_holes(window, hole_bounds, g_rects)
+            clipped = None if wider is None else _clipped(g_rects, g_low, g_high, t, *wider)
+            if clipped is not None:
+                level = level_structures([clipped])[0]
+                named = _outer_loops(level, wider, layers, hole_bounds) if level.crossing else level
+        return named or level_structures([full])[0]
+
     def in_plane(layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The rectangles of the boxes ``layer``, and their components (through area)."""
-        local = np.full(n, -1)
         local[layer] = np.arange(len(layer))
         starts, counts = indptr[layer], indptr[layer + 1] - indptr[layer]
         total = int(counts.sum())
         ranges = np.repeat(starts - np.cumsum(counts) + counts, counts) + np.arange(total)
         other = local[neighbours[ranges]]
+        local[layer] = -1
         mine = np.repeat(np.arange(len(layer)), counts)
         keep = other >= 0
         return rects[layer], label_components(len(layer), np.stack([mine[keep], other[keep]], 1))
