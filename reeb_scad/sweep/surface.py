@@ -332,7 +332,10 @@ def _outer_loops(level: Level, window, layers, hole_bounds: HoleBounds) -> Level
             in_y = (rects[:, 0, 1] < y) & (y <= rects[:, 1, 1])
         else:
             in_y = (rects[:, 0, 1] <= y) & (y < rects[:, 1, 1])
-        cx, cy = lowest[side][labels[int(np.argmax(in_x & in_y))]]
+        covering = np.flatnonzero(in_x & in_y)
+        if not len(covering):  # cannot happen: the cell is inside the loop, so covered
+            return None
+        cx, cy = lowest[side][labels[covering[0]]]
         key = (cx, cy, NE_MASK)
         if key in outer[side]:
             parent[find(comp)] = find(outer[side][key])
