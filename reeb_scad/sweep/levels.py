@@ -33,8 +33,9 @@ class Level:
 
     ``keys[s]`` are the keys of the loops below (s = 0) and above (s = 1),
     ``bounds[s]`` their bounding boxes ``(x0, y0, x1, y1)``; ``components``
-    maps a level component's label to the indices of its loops below and
-    above and a point of it.  In a window, only loops meeting the faces are
+    maps a level component's label to ``[indices of its loops below, of its
+    loops above, a point of it]`` (no point yet while only loops that reach
+    a window's edge are known).  In a window, only loops meeting the faces are
     listed, and those reaching the window's edge are in ``crossing`` instead,
     as ``(side, component label, key found in the window)``: the window does
     not show which loop they are.  ``euler_change`` is the Euler
@@ -195,12 +196,11 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
                 if comp not in faced:
                     continue  # a loop no face meets: it goes through t unchanged
                 if edge:
-                    level.components.setdefault(comp, ([], [], None))
+                    level.components.setdefault(comp, [[], [], None])
                     level.crossing.append((s, comp, key))
                     continue
-            entry = level.components.setdefault(comp, ([], [], key[:2]))
-            if entry[2] is None:
-                level.components[comp] = entry = (entry[0], entry[1], key[:2])
+            entry = level.components.setdefault(comp, [[], [], None])
+            entry[2] = entry[2] or key[:2]
             entry[s].append(len(level.keys[s]))
             level.keys[s].append(key)
             level.bounds[s].append(bound)

@@ -39,7 +39,7 @@ import gc
 
 import numpy as np
 
-from reeb_scad.connectivity import label_components
+from reeb_scad.connectivity import UnionFind, label_components
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.fans import NW, SE, SW
@@ -146,15 +146,16 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
         full, members = whole[index]
         window = groups[index][2]
         g_rects, g_low, g_high = rects[members], low_a[members], high_a[members]
+        if len(hole_bounds.crossing(*window)):  # a hole's loop may leave the window
+            window = _around_holes(window, hole_bounds, g_rects)
+            clipped = None if window is None else _clipped(g_rects, g_low, g_high, t, *window)
+            if clipped is None:
+                return level_structures([full])[0]
+            level = level_structures([clipped])[0]
+            if not level.crossing:
+                return level
         layers = [in_plane(members[g_low < t]), in_plane(members[g_high > t])]
-        named = _outer_loops(level, window, layers, hole_bounds)
-        if named is None and len(hole_bounds.crossing(*window)):
-            wider = _around_holes(window, hole_bounds, g_rects)
-            clipped = None if wider is None else _clipped(g_rects, g_low, g_high, t, *wider)
-            if clipped is not None:
-                level = level_structures([clipped])[0]
-                named = _outer_loops(level, wider, layers, hole_bounds) if level.crossing else level
-        return named or level_structures([full])[0]
+        return _outer_loops(level, layers) or level_structures([full])[0]
 
     def in_plane(layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The rectangles of the boxes ``layer``, and their components (through area)."""
@@ -284,25 +285,23 @@ def _around_holes(window, hole_bounds: HoleBounds, rects: np.ndarray):
             return None
 
 
-def _outer_loops(level: Level, window, layers, hole_bounds: HoleBounds) -> Level | None:
+def _outer_loops(level: Level, layers) -> Level | None:
     """``level`` with its loops that reach the window's edge named, or None.
 
     Each such loop is taken for the outer loop of the component (in the
     plane) whose boundary it follows; that loop's key is the component's
     lowest corner, the lowest corner of its rectangles, found without the
     loop.  This is right when no hole's loop reaches the window's edge.
-    Below t no live hole's bounding box may cross the edge.  Above t a hole
-    taken for an outer loop would be missing from the count of holes, which
-    is known exactly: a cross-section has as many holes as components less
-    its Euler characteristic.  (A loop is a hole's when it bounds three
-    cells at its lowest corner; an outer loop bounds only the north-east
-    one.  Loops no face meets go through t unchanged and count on both
-    sides, so the loops in ``level`` are enough.)  ``layers`` are the
-    group's rectangles below and above t with their components; ``None``
-    when a check fails.
+    Below t the caller has made sure of it: no live hole's bounding box
+    crosses the edge.  Above t a hole taken for an outer loop would be
+    missing from the count of holes, which is known exactly: a cross-section
+    has as many holes as components less its Euler characteristic.  (A loop
+    is a hole's when it bounds three cells at its lowest corner; an outer
+    loop bounds only the north-east one.  Loops no face meets go through t
+    unchanged and count on both sides, so the loops in ``level`` are
+    enough.)  ``layers`` are the group's rectangles below and above t with
+    their components; ``None`` when the count is wrong.
     """
-    if len(hole_bounds.crossing(*window)):
-        return None
     components = [int(labels.max()) + 1 if len(labels) else 0 for _, labels in layers]
     holes = [sum(key[2] != NE_MASK for key in keys) for keys in level.keys]
     if holes[1] - holes[0] != components[1] - components[0] - level.euler_change:
@@ -313,13 +312,7 @@ def _outer_loops(level: Level, window, layers, hole_bounds: HoleBounds) -> Level
         order = np.lexsort((rects[:, 0, 1], rects[:, 0, 0], labels))
         first = order[np.r_[True, labels[order][1:] != labels[order][:-1]]]
         lowest.append(rects[first, 0].tolist())
-    parent = {comp: comp for comp in level.components}
-
-    def find(comp: int) -> int:
-        while parent[comp] != comp:
-            comp = parent[comp]
-        return comp
-
+    joined = UnionFind()  # level components joined by the outer loops they share
     outer: tuple[dict, dict] = ({}, {})  # per side: outer loop key -> a component it is in
     for side, comp, (x, y, mask) in level.crossing:
         rects, labels = layers[side]
@@ -338,7 +331,7 @@ def _outer_loops(level: Level, window, layers, hole_bounds: HoleBounds) -> Level
         cx, cy = lowest[side][labels[covering[0]]]
         key = (cx, cy, NE_MASK)
         if key in outer[side]:
-            parent[find(comp)] = find(outer[side][key])
+            joined.parent[joined.find(comp)] = joined.find(outer[side][key])
         else:
             outer[side][key] = comp
 
@@ -346,18 +339,15 @@ def _outer_loops(level: Level, window, layers, hole_bounds: HoleBounds) -> Level
     named.bounds[0].extend(level.bounds[0])
     named.bounds[1].extend(level.bounds[1])
     for comp, (below, above, xy) in level.components.items():
-        root = named.components.setdefault(find(comp), ([], [], xy))
-        root[0].extend(below)
-        root[1].extend(above)
-        if root[2] is None and xy is not None:
-            named.components[find(comp)] = (root[0], root[1], xy)
+        entry = named.components.setdefault(joined.find(comp), [[], [], xy])
+        entry[0].extend(below)
+        entry[1].extend(above)
+        entry[2] = entry[2] or xy
     for side in (0, 1):
         for key, comp in outer[side].items():
-            root = find(comp)
-            entry = named.components[root]
+            entry = named.components[joined.find(comp)]
             entry[side].append(len(named.keys[side]))
+            entry[2] = entry[2] or key[:2]
             named.keys[side].append(key)
             named.bounds[side].append(None)
-            if entry[2] is None:
-                named.components[root] = (entry[0], entry[1], key[:2])
     return named
