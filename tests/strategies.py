@@ -101,16 +101,19 @@ def _dec(value: Fraction) -> str:
 
 
 @st.composite
-def framed_boxes(draw, max_frames: int = 4, max_cubes: int = 8):
+def framed_boxes(draw, max_frames: int = 4, max_cubes: int = 8, across: int = 1):
     """Square frames (four bars round a hole) of random sizes and heights, with cubes among them.
 
     Holes in cross-sections are rare in :func:`exact_boxes`; here most
     cross-sections have some, large and small, opened, closed and split as
-    frames and cubes start and end.  Integer coordinates, so contacts are exact.
+    frames and cubes start and end.  Frames and cubes sit at multiples of
+    ``1 / across`` across the plane and of 1 up, so contacts are exact; with
+    ``across`` above 1 they less often meet at a corner.
     """
     boxes = []
     for _ in range(draw(st.integers(1, max_frames))):
-        x, y, z = (draw(st.integers(0, 6)) for _ in range(3))
+        x, y = (draw(st.integers(0, 6 * across)) / across for _ in range(2))
+        z = draw(st.integers(0, 6))
         w, h, t = draw(st.integers(3, 7)), draw(st.integers(3, 7)), draw(st.integers(1, 2))
         bottom, top = z, z + t
         boxes += [
@@ -120,6 +123,7 @@ def framed_boxes(draw, max_frames: int = 4, max_cubes: int = 8):
             ((x + w - 1, y, bottom), (x + w, y + h, top)),
         ]
     for _ in range(draw(st.integers(0, max_cubes))):
-        x, y, z = draw(st.integers(0, 10)), draw(st.integers(0, 10)), draw(st.integers(0, 7))
+        x, y = (draw(st.integers(0, 10 * across)) / across for _ in range(2))
+        z = draw(st.integers(0, 7))
         boxes.append(((x, y, z), (x + draw(st.integers(1, 2)), y + draw(st.integers(1, 2)), z + 1)))
     return np.array(boxes, float)

@@ -24,7 +24,9 @@ from reeb_scad.contacts import touching_pairs
 from reeb_scad.graph import component_count, loop_count
 from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.sections import find_hole
+from reeb_scad.sweep import crossing
 from reeb_scad.sweep import surface as surface_sweep
+from reeb_scad.sweep.fans import NE, SW
 from reeb_scad.sweep.levels import level_structure
 
 MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
@@ -149,10 +151,11 @@ def test_windows_around_events_match_surface_oracle(margin, boxes, axis):
 
 @pytest.mark.parametrize("margin", [1e-3, 0.25, 1.0])
 @settings(max_examples=100)
-@given(boxes=framed_boxes(), axis=AXIS)
+@given(boxes=st.sampled_from([1, 8]).flatmap(lambda across: framed_boxes(across=across)), axis=AXIS)
 def test_windows_round_holes_match_surface_oracle(margin, boxes, axis):
     """Frames and cubes, every group in a window first: loops of holes and outer loops
-    reach the window's edge, and the window grows round the holes."""
+    reach the window's edge and are named there (or, where cells of their piece meet
+    at a corner, the group is computed whole)."""
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(surface_sweep, "WINDOW_FROM", 2)
         patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
@@ -261,63 +264,67 @@ def test_a_hole_filled_in_a_big_plate_is_settled_in_a_window(monkeypatch):
     assert (1.0, MAX, 1, 0) in signature(graph)
 
 
+def _record_naming(monkeypatch) -> list:
+    """The levels the sweep names loops in (None where it computes a group whole)."""
+    named = []
+    name_crossing = surface_sweep.name_crossing
+
+    def recording(*args):
+        result = name_crossing(*args)
+        named.append(result)
+        return result
+
+    monkeypatch.setattr(surface_sweep, "name_crossing", recording)
+    return named
+
+
 def test_outer_loops_reaching_the_window_edge_are_named_by_their_lowest_corner(monkeypatch):
     """A cube set against a long bar's side: both outer loops leave the window around it."""
     bars = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(30)]
     boxes = np.array(bars + [[[14, 1, 1], [15, 2, 3]]], float)
-    named = []
-    outer_loops = surface_sweep._outer_loops
-
-    def recording(*args):
-        result = outer_loops(*args)
-        named.append(result is not None)
-        return result
-
-    monkeypatch.setattr(surface_sweep, "_outer_loops", recording)
+    named = _record_naming(monkeypatch)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
-    assert any(named)
+    assert named and all(level is not None for level in named)
+    assert (0.0, 0.0, surface_sweep.NE_MASK) in named[0].keys[0]
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
     assert same_graph(graph, reeb_scad.reeb_graph(boxes, "z"))  # no holes: as the solid
 
 
-def test_a_hole_reaching_the_window_edge_widens_the_window(monkeypatch):
+def test_a_hole_reaching_the_window_edge_is_named_by_its_lowest_corner(monkeypatch):
     """A ring of bars round a big hole, a cube set on its inner side at z=1.
 
-    The window round the cube cuts the hole's loop, so the window grows
-    round the hole's bounding box; the ring's outer side stays outside.
+    The window round the cube cuts the hole's loop and the ring's outer
+    loop; the hole's key is the lowest corner of the empty region inside.
     """
     ring = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(20)]
     ring += [[[i, 19, 0], [i + 1, 20, 2]] for i in range(20)]
     ring += [[[0, j, 0], [1, j + 1, 2]] for j in range(1, 19)]
     ring += [[[19, j, 0], [20, j + 1, 2]] for j in range(1, 19)]
     boxes = np.array(ring + [[[9, 1, 1], [10, 2, 3]]], float)
-    grown = []
-    around_holes = surface_sweep._around_holes
-
-    def recording(*args):
-        window = around_holes(*args)
-        grown.append(window)
-        return window
-
-    monkeypatch.setattr(surface_sweep, "_around_holes", recording)
+    named = _record_naming(monkeypatch)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
-    assert len(grown) == 1
-    lo, hi = grown[0]
-    assert (lo < 1).all() and (hi > 19).all() and not (hi >= 20).all()
+    assert len(named) == 1 and named[0] is not None
+    hole = (1.0, 1.0, crossing.HOLE_MASK)
+    assert hole in named[0].keys[0] and hole in named[0].keys[1]
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
 
 
-def test_hole_bounds_find_the_boxes_crossing_a_window_edge():
-    holes = surface_sweep.HoleBounds()
-    for i in range(40):  # past the first array's rows
-        holes.add((i, 0, 11), (i, 0, i + 1, 1))
-    for i in range(0, 40, 2):
-        holes.discard((i, 0, 11))
-    holes.discard((99, 0, 11))  # not there: nothing happens
-    crossing = holes.crossing(np.array([3.5, -1.0]), np.array([9.5, 2.0]))
-    # Odd i only: 5 and 7 lie inside, 3 crosses the left edge, 9 the right.
-    assert sorted(crossing[:, 0].tolist()) == [3.0, 9.0]
-    holes.add((100, 0, 11), (5.0, 0.0, 6.0, 1.0))
-    assert (
-        len(holes.crossing(np.array([5.0, -1.0]), np.array([9.5, 2.0]))) == 3
-    )  # 5 and the new one touch the edge, 9 crosses it
+def test_a_cell_escapes_unless_rectangles_lie_all_round_it():
+    frame = np.array(
+        [[[0, 0], [3, 1]], [[0, 2], [3, 3]], [[0, 1], [1, 2]], [[2, 1], [3, 2]]], float
+    )
+    assert not crossing.escapes(frame, 1.0, 1.0, NE)  # the hole
+    assert not crossing.escapes(frame, 2.0, 2.0, SW)
+    assert crossing.escapes(frame, 3.0, 1.0, NE)  # beside the frame
+    assert crossing.escapes(frame[:3], 2.0, 1.0, NE)  # the hole opened east
+
+
+def test_pieces_with_cells_meeting_at_a_corner_are_found():
+    rects = np.array(
+        [[[0, 0], [1, 1]], [[1, 1], [2, 2]], [[5, 0], [6, 1]], [[5, 1], [6, 2]]], float
+    )
+    layer = crossing.Layer(rects, np.array([0, 1, 2, 2]))
+    assert layer.pinched == {0, 1}
+    # Corners that meet where a third rectangle covers the cells between: no pinch.
+    filled = np.concatenate([rects[:2], [[[0, 1], [1, 2]]]])
+    assert crossing.Layer(filled, np.array([0, 0, 0])).pinched == set()

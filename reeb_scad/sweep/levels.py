@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from reeb_scad.connectivity import label_components
-from reeb_scad.sweep.fans import CORNER_TABLE, FAN_TABLE, LAYER_TABLE
+from reeb_scad.sweep.fans import CORNER_TABLE, FAN_TABLE, LAYER_TABLE, E, N, S, W
 
 ATLAS_CELLS = 2_000_000  # cells per atlas (about 60 MB of work arrays)
 
@@ -31,8 +31,8 @@ EULER_WEIGHT = np.array([0, 1, 1, 0, 1, 2, 0, -1, 1, 0, 2, -1, 0, -1, -1, 0], np
 class Level:
     """The loops and level components of one group at one height.
 
-    ``keys[s]`` are the keys of the loops below (s = 0) and above (s = 1),
-    ``bounds[s]`` their bounding boxes ``(x0, y0, x1, y1)``; ``components``
+    ``keys[s]`` are the keys of the loops below (s = 0) and above (s = 1);
+    ``components``
     maps a level component's label to ``[indices of its loops below, of its
     loops above, a point of it]`` (no point yet while only loops that reach
     a window's edge are known).  In a window, only loops meeting the faces are
@@ -43,7 +43,6 @@ class Level:
     """
 
     keys: tuple[list, list] = field(default_factory=lambda: ([], []))
-    bounds: tuple[list, list] = field(default_factory=lambda: ([], []))
     components: dict = field(default_factory=dict)
     crossing: list = field(default_factory=list)
     euler_change: int = 0
@@ -166,19 +165,23 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
         slots[:, first + 2] = offset_v + wall_v + 1  # N
         slots[:, first + 3] = offset_h + wall_h  # W
 
+    # A window's edge lies on no coordinate of its group, so walls along it
+    # are the clipping's, not the surface's: they join nothing.
+    on_x = (x == window_lo[vertex_group, 0]) | (x == window_hi[vertex_group, 0])
+    on_y = (y == window_lo[vertex_group, 1]) | (y == window_hi[vertex_group, 1])
+    on_edge = on_x | on_y
     vertex = np.arange(m)
     fans = FAN_TABLE[code_a | code_b << 4].astype(np.int64)
+    for first in (4, 8):
+        fans[np.ix_(on_x, [first + S, first + N])] = -1
+        fans[np.ix_(on_y, [first + E, first + W])] = -1
     level_label = _Labels(slots, total + 8 * vertex[:, None] + fans, fans >= 0)
 
-    on_edge = (
-        (x == window_lo[vertex_group, 0])
-        | (x == window_hi[vertex_group, 0])
-        | (y == window_lo[vertex_group, 1])
-        | (y == window_hi[vertex_group, 1])
-    )
     sides = []
     for code, walls in ((code_a, slots[:, 4:8]), (code_b, slots[:, 8:12])):
         layer = LAYER_TABLE[code].astype(np.int64)
+        layer[np.ix_(on_x, [S, N])] = -1
+        layer[np.ix_(on_y, [E, W])] = -1
         loop_label = _Labels(walls, total + 2 * vertex[:, None] + layer, layer >= 0)
         sides.append(
             _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_edge)
@@ -187,9 +190,9 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
 
     levels = [Level(euler_change=int(e) // 4) for e in euler4.tolist()]
     windowed = [groups[i][2] is not None for i in chunk]
-    for s, (loop_keys, loop_level, loop_group, loop_edge, loop_bounds) in enumerate(sides):
-        for key, comp, g, edge, bound in zip(
-            loop_keys, loop_level.tolist(), loop_group.tolist(), loop_edge.tolist(), loop_bounds
+    for s, (loop_keys, loop_level, loop_group, loop_edge) in enumerate(sides):
+        for key, comp, g, edge in zip(
+            loop_keys, loop_level.tolist(), loop_group.tolist(), loop_edge.tolist()
         ):
             level = levels[g]
             if windowed[g]:
@@ -203,7 +206,6 @@ def _atlas(groups, chunk: list[int], results: list) -> None:
             entry[2] = entry[2] or key[:2]
             entry[s].append(len(level.keys[s]))
             level.keys[s].append(key)
-            level.bounds[s].append(bound)
     for g, index in enumerate(chunk):
         results[index] = levels[g]
 
@@ -233,8 +235,7 @@ class _Labels:
 def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_edge):
     """Each loop's key (lowest corner, cells bounded there), level component and group.
 
-    Also whether the loop has a corner on its group's window edge, and its
-    bounding box.
+    Also whether the loop reaches its group's window edge.
     """
     rows, labels, masks = [], [], []
     corner = CORNER_TABLE[code]
@@ -248,19 +249,11 @@ def _loops(code, walls, layer, loop_label, level_label, x, y, vertex_group, on_e
     rows, wall, mask = np.concatenate(rows), np.concatenate(labels), np.concatenate(masks)
     if len(wall) == 0:
         none = np.empty(0, np.int64)
-        return [], none, none, none.astype(bool), []
+        return [], none, none, none.astype(bool)
     _, loop = np.unique(loop_label[wall], return_inverse=True)
     order = np.lexsort((mask, y[rows], x[rows], loop))
     first = order[np.r_[True, loop[order][1:] != loop[order][:-1]]]
     keys = list(zip(x[rows[first]].tolist(), y[rows[first]].tolist(), mask[first].tolist()))
     edge = np.zeros(len(first), bool)
     np.logical_or.at(edge, loop, on_edge[rows])
-    count = len(first)
-    x0, y0 = np.full(count, np.inf), np.full(count, np.inf)
-    x1, y1 = np.full(count, -np.inf), np.full(count, -np.inf)
-    np.minimum.at(x0, loop, x[rows])
-    np.minimum.at(y0, loop, y[rows])
-    np.maximum.at(x1, loop, x[rows])
-    np.maximum.at(y1, loop, y[rows])
-    bounds = list(zip(x0.tolist(), y0.tolist(), x1.tolist(), y1.tolist()))
-    return keys, level_label[wall[first]], vertex_group[rows[first]], edge, bounds
+    return keys, level_label[wall[first]], vertex_group[rows[first]], edge

@@ -1,0 +1,192 @@
+"""Naming the loops that reach the edge of an event's window, without following them.
+
+In a window the surface's walls are cut by the edge into pieces.  Each piece
+is a path of walls between the cells of a component P of the cross-section
+and the cells of an empty region V.  The walls between P and V form one
+loop when no vertex of that loop has two covered cells meeting only at a
+corner: P's outer loop if V surrounds P, else the loop of the hole of P that
+holds V.  Whichever surrounds the other reaches further west (or as far,
+and further south), so the lowest corners of P (the lowest corner of its
+rectangles) and of V (:class:`~reeb_scad.sweep.voids.Voids`) say which loop
+it is, and give its key: the outer loop's lowest corner is P's, a hole's is
+V's.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from reeb_scad.connectivity import UnionFind
+from reeb_scad.sweep.fans import NE, NW, SE, SW
+from reeb_scad.sweep.levels import Level
+from reeb_scad.sweep.voids import Voids
+
+NE_MASK = 4  # an outer loop's lowest corner bounds the north-east cell only
+HOLE_MASK = 0b1011  # a hole's lowest corner bounds the three cells but the north-east one
+
+
+class Layer:
+    """A group's rectangles just below or just above an event, with their pieces.
+
+    ``labels`` are the rectangles' components through area.  What naming
+    loops needs of the layer is computed when first asked for.
+    """
+
+    def __init__(self, rects: np.ndarray, labels: np.ndarray) -> None:
+        self.rects, self.labels = rects, labels
+        self._lowest: list | None = None
+        self._voids: Voids | None = None
+        self._pinched: set | None = None
+
+    @property
+    def pieces(self) -> int:
+        return int(self.labels.max()) + 1 if len(self.labels) else 0
+
+    @property
+    def lowest(self) -> list:
+        """Each piece's lowest corner (x, then y), by label."""
+        if self._lowest is None:
+            rects, labels = self.rects, self.labels
+            order = np.lexsort((rects[:, 0, 1], rects[:, 0, 0], labels))
+            first = order[np.r_[True, labels[order][1:] != labels[order][:-1]]]
+            self._lowest = [tuple(p) for p in rects[first, 0].tolist()]
+        return self._lowest
+
+    @property
+    def voids(self) -> Voids:
+        if self._voids is None:
+            self._voids = Voids(self.rects)
+        return self._voids
+
+    @property
+    def pinched(self) -> set:
+        """The pieces with a vertex where two covered cells meet only at a corner.
+
+        Such a vertex is the north-east corner of one rectangle and the
+        south-west corner of another (or north-west and south-east), so
+        only those are tried.
+        """
+        if self._pinched is None:
+            rects = self.rects
+            lo, hi = rects[:, 0].tolist(), rects[:, 1].tolist()
+            nw = {(a[0], b[1]) for a, b in zip(lo, hi)}
+            se = {(b[0], a[1]) for a, b in zip(lo, hi)}
+            tried = {tuple(p) for p in hi} & {tuple(p) for p in lo} | nw & se
+            self._pinched = set()
+            for x, y in tried:
+                cover = [covering(rects, x, y, q) for q in (SW, SE, NE, NW)]
+                sw, se_, ne, nw_ = (bool(c.any()) for c in cover)
+                if sw == ne != se_ == nw_:
+                    for c in cover:
+                        self._pinched.update(self.labels[c].tolist())
+        return self._pinched
+
+
+def covering(rects: np.ndarray, x: float, y: float, quadrant: int) -> np.ndarray:
+    """Which of ``rects`` cover the cell at ``quadrant`` of the vertex (x, y)."""
+    if quadrant in (SW, NW):
+        in_x = (rects[:, 0, 0] < x) & (x <= rects[:, 1, 0])
+    else:
+        in_x = (rects[:, 0, 0] <= x) & (x < rects[:, 1, 0])
+    if quadrant in (SW, SE):
+        in_y = (rects[:, 0, 1] < y) & (y <= rects[:, 1, 1])
+    else:
+        in_y = (rects[:, 0, 1] <= y) & (y < rects[:, 1, 1])
+    return in_x & in_y
+
+
+def escapes(rects: np.ndarray, x: float, y: float, quadrant: int) -> bool:
+    """Whether a straight line runs from the cell at ``quadrant`` of (x, y) to infinity
+    (west, east, south or north) without meeting ``rects``: then the cell is
+    in the unbounded empty region.  A quick test before labelling the empty regions.
+    """
+    west, south = quadrant in (SW, NW), quadrant in (SW, SE)
+    lo, hi = rects[:, 0], rects[:, 1]
+    if west:  # the rectangles over the cell's column and its row
+        column = (lo[:, 0] < x) & (x <= hi[:, 0])
+    else:
+        column = (lo[:, 0] <= x) & (x < hi[:, 0])
+    if south:
+        row = (lo[:, 1] < y) & (y <= hi[:, 1])
+    else:
+        row = (lo[:, 1] <= y) & (y < hi[:, 1])
+    # A rectangle in the row ends west of the cell, or starts east of it.
+    on_west = lo[:, 0] < x if west else lo[:, 0] <= x
+    on_south = lo[:, 1] < y if south else lo[:, 1] <= y
+    return not (
+        (row & on_west).any()
+        and (row & ~on_west).any()
+        and (column & on_south).any()
+        and (column & ~on_south).any()
+    )
+
+
+def name_crossing(level: Level, layers: tuple[Layer, Layer], window) -> Level | None:
+    """``level`` with its loops that reach the window's edge named, or None.
+
+    ``layers`` are the group's below and above the event; ``window`` is
+    ``(lo, hi)``.  None when a loop's piece has cells meeting at a corner,
+    or when the count of holes the Euler characteristic gives is not met
+    (a check): then the group is to be computed whole.
+    """
+    lo, hi = window
+    joined = UnionFind()  # level components joined by the loops they share
+    named: tuple[dict, dict] = ({}, {})  # per side: loop key -> a component it is in
+    for side, comp, (x, y, mask) in level.crossing:
+        east, west = bool(x < hi[0]), bool(x > lo[0])
+        north, south = bool(y < hi[1]), bool(y > lo[1])
+        inside = (west and south) | (east and south) << 1 | (east and north) << 2
+        inside |= (west and north) << 3  # the vertex's quadrants in the window
+        solid, empty = mask & inside, ~mask & inside
+        if not solid or not empty:
+            return None
+        layer = layers[side]
+        cover = np.flatnonzero(covering(layer.rects, x, y, _lowest_bit(solid)))
+        if not len(cover):  # cannot happen: the cell is covered in the window
+            return None
+        label = int(layer.labels[cover[0]])
+        if label in layer.pinched:
+            return None
+        quadrant = _lowest_bit(empty)
+        if escapes(layer.rects, x, y, quadrant):
+            hole = None  # the cell is in the unbounded region: an outer loop
+        else:
+            hole = layer.voids.lowest_corner(x, y, quadrant)
+        piece = layer.lowest[label]
+        if hole is False:  # cannot happen: the cell is empty in the window
+            return None
+        if hole is None or hole < piece:
+            key = (*piece, NE_MASK)
+        elif hole > piece:
+            key = (*hole, HOLE_MASK)
+        else:
+            return None
+        if key in named[side]:
+            joined.parent[joined.find(comp)] = joined.find(named[side][key])
+        else:
+            named[side][key] = comp
+
+    # Loops no face meets are the same on both sides, so the loops listed
+    # must account for the change in holes: pieces less Euler characteristic.
+    holes = [sum(k[2] != NE_MASK for k in [*level.keys[s], *named[s]]) for s in (0, 1)]
+    if holes[1] - holes[0] != layers[1].pieces - layers[0].pieces - level.euler_change:
+        return None
+
+    result = Level(keys=(list(level.keys[0]), list(level.keys[1])), euler_change=level.euler_change)
+    for comp, (below, above, xy) in level.components.items():
+        entry = result.components.setdefault(joined.find(comp), [[], [], xy])
+        entry[0].extend(below)
+        entry[1].extend(above)
+        entry[2] = entry[2] or xy
+    for side in (0, 1):
+        for key, comp in named[side].items():
+            entry = result.components[joined.find(comp)]
+            entry[side].append(len(result.keys[side]))
+            entry[2] = entry[2] or key[:2]
+            result.keys[side].append(key)
+    return result
+
+
+def _lowest_bit(mask: int) -> int:
+    """The first quadrant in a mask of quadrants."""
+    return (mask & -mask).bit_length() - 1
