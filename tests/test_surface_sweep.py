@@ -26,7 +26,7 @@ from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.sections import find_hole
 from reeb_scad.sweep import crossing
 from reeb_scad.sweep import surface as surface_sweep
-from reeb_scad.sweep.fans import NE, SW
+from reeb_scad.sweep.fans import NE, NW, SE, SW
 from reeb_scad.sweep.levels import level_structure
 
 MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
@@ -309,6 +309,31 @@ def test_a_hole_reaching_the_window_edge_is_named_by_its_lowest_corner(monkeypat
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
 
 
+@pytest.mark.parametrize(
+    ("extra", "named_in_window"),
+    [
+        # Outside the ring, a bump and a hook that meet at a point: not on the hole's loop.
+        ([[[5, -1, 0], [6, 0, 2]], [[6, -2, 0], [7, -1, 2]], [[7, -2, 0], [8, 0, 2]]], True),
+        # The same inside the ring, in the hole: the hole's loop passes the point.
+        ([[[5, 1, 0], [6, 2, 2]], [[6, 2, 0], [7, 3, 2]], [[7, 1, 0], [8, 3, 2]]], False),
+    ],
+)
+def test_a_loop_through_a_corner_contact_is_not_named_in_the_window(
+    monkeypatch, extra, named_in_window
+):
+    """Where two cells meet only at a corner the loops there are two sheets; the hole's
+    loop is named in the window unless it passes such a point."""
+    ring = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(20)]
+    ring += [[[i, 19, 0], [i + 1, 20, 2]] for i in range(20)]
+    ring += [[[0, j, 0], [1, j + 1, 2]] for j in range(1, 19)]
+    ring += [[[19, j, 0], [20, j + 1, 2]] for j in range(1, 19)]
+    boxes = np.array(ring + extra + [[[9, 1, 1], [10, 2, 3]]], float)
+    named = _record_naming(monkeypatch)
+    graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
+    assert len(named) == 1 and (named[0] is not None) == named_in_window
+    assert same_graph(graph, surface_oracle_graph(boxes, 2))
+
+
 def test_a_cell_escapes_unless_rectangles_lie_all_round_it():
     frame = np.array(
         [[[0, 0], [3, 1]], [[0, 2], [3, 3]], [[0, 1], [1, 2]], [[2, 1], [3, 2]]], float
@@ -324,7 +349,7 @@ def test_pieces_with_cells_meeting_at_a_corner_are_found():
         [[[0, 0], [1, 1]], [[1, 1], [2, 2]], [[5, 0], [6, 1]], [[5, 1], [6, 2]]], float
     )
     layer = crossing.Layer(rects, np.array([0, 1, 2, 2]))
-    assert layer.pinched == {0, 1}
+    assert layer.pinched == {0: [(1.0, 1.0, (SE, NW))], 1: [(1.0, 1.0, (SE, NW))]}
     # Corners that meet where a third rectangle covers the cells between: no pinch.
     filled = np.concatenate([rects[:2], [[[0, 1], [1, 2]]]])
-    assert crossing.Layer(filled, np.array([0, 0, 0])).pinched == set()
+    assert crossing.Layer(filled, np.array([0, 0, 0])).pinched == {}

@@ -9,7 +9,9 @@ holds V.  Whichever surrounds the other reaches further west (or as far,
 and further south), so the lowest corners of P (the lowest corner of its
 rectangles) and of V (:class:`~reeb_scad.sweep.voids.Voids`) say which loop
 it is, and give its key: the outer loop's lowest corner is P's, a hole's is
-V's.
+V's.  A loop through a vertex where two covered cells meet only at a corner
+borders an empty cell there that lies in V; where there is none, the loop
+has no such vertex.
 """
 
 from __future__ import annotations
@@ -59,26 +61,33 @@ class Layer:
         return self._voids
 
     @property
-    def pinched(self) -> set:
-        """The pieces with a vertex where two covered cells meet only at a corner.
+    def pinched(self) -> dict:
+        """The vertices where two covered cells meet only at a corner, by the pieces there.
 
-        Such a vertex is the north-east corner of one rectangle and the
-        south-west corner of another (or north-west and south-east), so
-        only those are tried.
+        Maps a piece's label to ``(x, y, empty quadrants)`` of each such
+        vertex.  It is the north-east corner of one rectangle and the
+        south-west corner of another (or north-west and south-east), so only
+        those are tried.
         """
         if self._pinched is None:
             rects = self.rects
-            lo, hi = rects[:, 0].tolist(), rects[:, 1].tolist()
-            nw = {(a[0], b[1]) for a, b in zip(lo, hi)}
-            se = {(b[0], a[1]) for a, b in zip(lo, hi)}
-            tried = {tuple(p) for p in hi} & {tuple(p) for p in lo} | nw & se
-            self._pinched = set()
-            for x, y in tried:
+            (x0, y0), (x1, y1) = rects[:, 0].T, rects[:, 1].T
+            tried = np.concatenate(
+                [
+                    np.intersect1d(x1 + 1j * y1, x0 + 1j * y0),
+                    np.intersect1d(x0 + 1j * y1, x1 + 1j * y0),
+                ]
+            )
+            self._pinched = {}
+            for x, y in zip(tried.real.tolist(), tried.imag.tolist()):
                 cover = [covering(rects, x, y, q) for q in (SW, SE, NE, NW)]
-                sw, se_, ne, nw_ = (bool(c.any()) for c in cover)
-                if sw == ne != se_ == nw_:
-                    for c in cover:
-                        self._pinched.update(self.labels[c].tolist())
+                sw, se, ne, nw = (bool(c.any()) for c in cover)
+                if sw == ne != se == nw:
+                    empty = (SE, NW) if sw else (SW, NE)
+                    for label in set(
+                        self.labels[cover[0] | cover[1] | cover[2] | cover[3]].tolist()
+                    ):
+                        self._pinched.setdefault(label, []).append((x, y, empty))
         return self._pinched
 
 
@@ -125,9 +134,10 @@ def name_crossing(level: Level, layers: tuple[Layer, Layer], window) -> Level | 
     """``level`` with its loops that reach the window's edge named, or None.
 
     ``layers`` are the group's below and above the event; ``window`` is
-    ``(lo, hi)``.  None when a loop's piece has cells meeting at a corner,
-    or when the count of holes the Euler characteristic gives is not met
-    (a check): then the group is to be computed whole.
+    ``(lo, hi)``.  None when a loop may pass a vertex where two covered
+    cells meet only at a corner, or when the count of holes the Euler
+    characteristic gives is not met (a check): then the group is to be
+    computed whole.
     """
     lo, hi = window
     joined = UnionFind()  # level components joined by the loops they share
@@ -145,16 +155,21 @@ def name_crossing(level: Level, layers: tuple[Layer, Layer], window) -> Level | 
         if not len(cover):  # cannot happen: the cell is covered in the window
             return None
         label = int(layer.labels[cover[0]])
-        if label in layer.pinched:
-            return None
         quadrant = _lowest_bit(empty)
-        if escapes(layer.rects, x, y, quadrant):
+        pinches = layer.pinched.get(label, ())
+        if not pinches and escapes(layer.rects, x, y, quadrant):
             hole = None  # the cell is in the unbounded region: an outer loop
         else:
-            hole = layer.voids.lowest_corner(x, y, quadrant)
+            voids = layer.voids
+            region = voids.region(x, y, quadrant)
+            if region is None:  # cannot happen: the cell is empty in the window
+                return None
+            # A loop through a pinch borders an empty cell there in its region.
+            for px, py, quadrants in pinches:
+                if any(voids.region(px, py, q) == region for q in quadrants):
+                    return None
+            hole = voids.hole_corner(region)
         piece = layer.lowest[label]
-        if hole is False:  # cannot happen: the cell is empty in the window
-            return None
         if hole is None or hole < piece:
             key = (*piece, NE_MASK)
         elif hole > piece:

@@ -29,13 +29,16 @@ class Voids:
         self.xs, self.ys = xs, ys
         stride = len(ys) + 2  # one slab's keys: (slab + 1) * stride + (rank + 1)
         self.stride = stride
-        i0, i1 = np.searchsorted(xs, rects[:, 0, 0]), np.searchsorted(xs, rects[:, 1, 0])
         r0, r1 = np.searchsorted(ys, rects[:, 0, 1]), np.searchsorted(ys, rects[:, 1, 1])
-        counts = i1 - i0
+        by_low = np.argsort(r0, kind="stable")  # so that a stable sort by slab gives (slab, low)
+        r0, r1 = r0[by_low], r1[by_low]
+        i0 = np.searchsorted(xs, rects[by_low, 0, 0])
+        counts = np.searchsorted(xs, rects[by_low, 1, 0]) - i0
         total = int(counts.sum())
         slab = np.repeat(i0 - np.cumsum(counts) + counts, counts) + np.arange(total)
         low, high = np.repeat(r0, counts), np.repeat(r1, counts)
-        order = np.lexsort((low, slab))
+        small = slab.astype(np.int16) if len(xs) < 2**15 else slab  # a radix sort
+        order = np.argsort(small, kind="stable")
         slab, low, high = slab[order], low[order], high[order]
         # Within a slab the rectangles sorted by their lower ends: an empty
         # interval starts wherever the next lower end passes every upper end
@@ -63,9 +66,10 @@ class Voids:
         i_high = np.concatenate(
             [low[first], low[gap], np.full(last.sum(), top), np.full(len(bare), top)]
         )
-        order = np.lexsort((i_low, i_slab))
+        keys = (i_slab + 1) * stride + i_low + 1
+        order = np.argsort(keys)
         self.slab, self.low, self.high = i_slab[order], i_low[order], i_high[order]
-        self.low_keys = (self.slab + 1) * stride + self.low + 1
+        self.low_keys = keys[order]
         high_keys = (self.slab + 1) * stride + self.high + 1
         # Intervals of slab s + 1 overlapping one of slab s: from the first
         # whose upper end is above its lower end to the last whose lower end
@@ -84,7 +88,7 @@ class Voids:
         )
         unbounded[self.label[outer]] = True
         self.unbounded = unbounded
-        lowest = np.lexsort((self.low, self.slab, self.label))
+        lowest = np.argsort(self.label, kind="stable")  # by label, then slab, then low
         firsts = lowest[np.r_[True, self.label[lowest][1:] != self.label[lowest][:-1]]]
         self.corner = np.full((count, 2), np.nan)
         bounded = ~unbounded[self.label[firsts]]
@@ -93,10 +97,10 @@ class Voids:
             [xs[self.slab[chosen]], ys[self.low[chosen]]], axis=1
         )
 
-    def lowest_corner(self, x: float, y: float, quadrant: int):
-        """The lowest corner of the hole holding the cell at ``quadrant`` of the vertex (x, y).
+    def region(self, x: float, y: float, quadrant: int) -> int | None:
+        """The label of the empty region holding the cell at ``quadrant`` of the vertex (x, y).
 
-        ``None`` for the unbounded region; ``False`` when the cell is covered.
+        ``None`` when the cell is covered.
         """
         if quadrant in WEST:
             slab = int(np.searchsorted(self.xs, x, side="left")) - 1
@@ -108,9 +112,20 @@ class Voids:
             rank = int(np.searchsorted(self.ys, y, side="right")) - 1
         at = int(np.searchsorted(self.low_keys, (slab + 1) * self.stride + rank + 1, "right")) - 1
         if at < 0 or self.slab[at] != slab or self.high[at] <= rank:
-            return False
-        component = self.label[at]
-        if self.unbounded[component]:
             return None
-        cx, cy = self.corner[component]
+        return int(self.label[at])
+
+    def hole_corner(self, region: int) -> tuple[float, float] | None:
+        """The lowest corner of an empty region; ``None`` for the unbounded one."""
+        if self.unbounded[region]:
+            return None
+        cx, cy = self.corner[region]
         return float(cx), float(cy)
+
+    def lowest_corner(self, x: float, y: float, quadrant: int):
+        """The lowest corner of the hole holding the cell at ``quadrant`` of the vertex (x, y).
+
+        ``None`` for the unbounded region; ``False`` when the cell is covered.
+        """
+        region = self.region(x, y, quadrant)
+        return False if region is None else self.hole_corner(region)
