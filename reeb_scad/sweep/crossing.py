@@ -38,7 +38,7 @@ class Layer:
         self.rects, self.labels = rects, labels
         self._lowest: list | None = None
         self._voids: Voids | None = None
-        self._pinched: set | None = None
+        self._pinched: dict | None = None
 
     @property
     def pieces(self) -> int:
@@ -93,41 +93,40 @@ class Layer:
 
 def covering(rects: np.ndarray, x: float, y: float, quadrant: int) -> np.ndarray:
     """Which of ``rects`` cover the cell at ``quadrant`` of the vertex (x, y)."""
-    if quadrant in (SW, NW):
-        in_x = (rects[:, 0, 0] < x) & (x <= rects[:, 1, 0])
-    else:
-        in_x = (rects[:, 0, 0] <= x) & (x < rects[:, 1, 0])
-    if quadrant in (SW, SE):
-        in_y = (rects[:, 0, 1] < y) & (y <= rects[:, 1, 1])
-    else:
-        in_y = (rects[:, 0, 1] <= y) & (y < rects[:, 1, 1])
-    return in_x & in_y
+    column, row = _spanning(rects, x, y, quadrant)
+    return column & row
 
 
 def escapes(rects: np.ndarray, x: float, y: float, quadrant: int) -> bool:
-    """Whether a straight line runs from the cell at ``quadrant`` of (x, y) to infinity
-    (west, east, south or north) without meeting ``rects``: then the cell is
-    in the unbounded empty region.  A quick test before labelling the empty regions.
+    """Whether a straight line runs from the empty cell at ``quadrant`` of (x, y) to
+    infinity (west, east, south or north) without meeting ``rects``: then the cell
+    is in the unbounded empty region.  A quick test before labelling the empty regions.
     """
-    west, south = quadrant in (SW, NW), quadrant in (SW, SE)
+    column, row = _spanning(rects, x, y, quadrant)
+    lo = rects[:, 0]
+    # The rectangles across the cell's row lie west of it or east of it.
+    west = lo[:, 0] < x if quadrant in (SW, NW) else lo[:, 0] <= x
+    south = lo[:, 1] < y if quadrant in (SW, SE) else lo[:, 1] <= y
+    return not (
+        (row & west).any()
+        and (row & ~west).any()
+        and (column & south).any()
+        and (column & ~south).any()
+    )
+
+
+def _spanning(rects: np.ndarray, x: float, y: float, quadrant: int):
+    """Which of ``rects`` span the column, and which the row, of the cell at ``quadrant``."""
     lo, hi = rects[:, 0], rects[:, 1]
-    if west:  # the rectangles over the cell's column and its row
+    if quadrant in (SW, NW):
         column = (lo[:, 0] < x) & (x <= hi[:, 0])
     else:
         column = (lo[:, 0] <= x) & (x < hi[:, 0])
-    if south:
+    if quadrant in (SW, SE):
         row = (lo[:, 1] < y) & (y <= hi[:, 1])
     else:
         row = (lo[:, 1] <= y) & (y < hi[:, 1])
-    # A rectangle in the row ends west of the cell, or starts east of it.
-    on_west = lo[:, 0] < x if west else lo[:, 0] <= x
-    on_south = lo[:, 1] < y if south else lo[:, 1] <= y
-    return not (
-        (row & on_west).any()
-        and (row & ~on_west).any()
-        and (column & on_south).any()
-        and (column & ~on_south).any()
-    )
+    return column, row
 
 
 def name_crossing(level: Level, layers: tuple[Layer, Layer], window) -> Level | None:
