@@ -1,4 +1,7 @@
-"""Connected components: a union-find over integer keys, and vectorised labelling."""
+"""Connected components: a union-find over integer keys, and vectorised labelling.
+
+Also the runs of indices that gather the rows of compressed adjacency arrays.
+"""
 
 from __future__ import annotations
 
@@ -46,3 +49,13 @@ def label_components(n: int, pairs: np.ndarray) -> np.ndarray:
                     break
                 labels = jumped
     return np.unique(labels, return_inverse=True)[1]
+
+
+def ranges(starts, counts) -> np.ndarray:
+    """``starts[i], ..., starts[i] + counts[i] - 1`` for each i in turn, as one array.
+
+    With the row offsets and lengths of a compressed (CSR) array, the indices
+    of those rows' entries; with ``starts`` 0, each entry's rank in its run.
+    """
+    counts = np.asarray(counts)
+    return np.repeat(starts - np.cumsum(counts) + counts, counts) + np.arange(int(counts.sum()))

@@ -12,6 +12,8 @@ from collections.abc import Iterator
 
 import numpy as np
 
+from reeb_scad.connectivity import ranges
+
 # Candidate pairs examined per vectorised step: bounds the temporary arrays.
 _CHUNK = 1 << 22
 # (box, cell) entries handled at once: the cells are cut into slabs along one
@@ -104,7 +106,7 @@ class _Grid:
             return
         counts = spans.prod(axis=1)
         entry = np.repeat(np.arange(len(f)), counts)
-        rank = np.arange(len(entry)) - np.repeat(np.cumsum(counts) - counts, counts)
+        rank = ranges(0, counts)
         sy, sz = spans[entry, 1], spans[entry, 2]
         cx = f[entry, 0] + rank // (sy * sz)
         cy = f[entry, 1] + (rank // sz) % sy
@@ -120,7 +122,7 @@ class _Grid:
         for start, stop in _chunks(partners):
             sub = partners[start:stop]
             i = np.repeat(np.arange(start, stop), sub)
-            j = i + 1 + np.arange(len(i)) - np.repeat(np.cumsum(sub) - sub, sub)
+            j = i + 1 + ranges(0, sub)
             a, b = box[i], box[j]
             # Two boxes share a run of cells; keep the pair only in the lowest,
             # which holds the lower corner of their intersection, if any.

@@ -32,10 +32,9 @@ class Level:
     """The loops and level components of one group at one height.
 
     ``keys[s]`` are the keys of the loops below (s = 0) and above (s = 1);
-    ``components``
-    maps a level component's label to ``[indices of its loops below, of its
-    loops above, a point of it]`` (no point yet while only loops that reach
-    a window's edge are known).  In a window, only loops meeting the faces are
+    ``components`` maps a level component's label to ``[indices of its loops
+    below, of its loops above, a point of it]`` (no point yet while only
+    loops that reach a window's edge are known).  In a window, only loops meeting the faces are
     listed, and those reaching the window's edge are in ``crossing`` instead,
     as ``(side, component label, key found in the window)``: the window does
     not show which loop they are.  ``euler_change`` is the Euler

@@ -38,7 +38,7 @@ import gc
 
 import numpy as np
 
-from reeb_scad.connectivity import label_components
+from reeb_scad.connectivity import label_components, ranges
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.crossing import NE_MASK, Layer, name_crossing
@@ -154,9 +154,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
             return recent[key]
         local[boxes] = np.arange(len(boxes))
         starts, counts = indptr[boxes], indptr[boxes + 1] - indptr[boxes]
-        total = int(counts.sum())
-        ranges = np.repeat(starts - np.cumsum(counts) + counts, counts) + np.arange(total)
-        other = local[neighbours[ranges]]
+        other = local[neighbours[ranges(starts, counts)]]
         local[boxes] = -1
         mine = np.repeat(np.arange(len(boxes)), counts)
         keep = other >= 0

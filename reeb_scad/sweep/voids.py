@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from reeb_scad.connectivity import label_components
+from reeb_scad.connectivity import label_components, ranges
 from reeb_scad.sweep.fans import NW, SE, SW
 
 WEST, SOUTH = (SW, NW), (SW, SE)  # the quadrants on each side of a vertex
@@ -34,8 +34,7 @@ class Voids:
         r0, r1 = r0[by_low], r1[by_low]
         i0 = np.searchsorted(xs, rects[by_low, 0, 0])
         counts = np.searchsorted(xs, rects[by_low, 1, 0]) - i0
-        total = int(counts.sum())
-        slab = np.repeat(i0 - np.cumsum(counts) + counts, counts) + np.arange(total)
+        slab = ranges(i0, counts)
         low, high = np.repeat(r0, counts), np.repeat(r1, counts)
         small = slab.astype(np.int16) if len(xs) < 2**15 else slab  # a radix sort
         order = np.argsort(small, kind="stable")
@@ -77,9 +76,8 @@ class Voids:
         start = np.searchsorted(high_keys, self.low_keys + stride, side="right")
         stop = np.searchsorted(self.low_keys, high_keys + stride, side="left")
         counts = np.maximum(stop - start, 0)
-        total = int(counts.sum())
         mine = np.repeat(np.arange(len(self.slab)), counts)
-        other = np.repeat(start - np.cumsum(counts) + counts, counts) + np.arange(total)
+        other = ranges(start, counts)
         self.label = label_components(len(self.slab), np.stack([mine, other], axis=1))
         count = int(self.label.max()) + 1 if len(self.label) else 0
         unbounded = np.zeros(count, bool)
