@@ -100,7 +100,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
     # made, event by event.
     events: list[tuple[float, int | None, int]] = []  # (height, lone box, group index)
     groups: list[tuple] = []  # (rectangles below, above, window or None)
-    whole: dict[int, tuple] = {}  # a windowed group's rectangles whole, and its boxes
+    whole: dict[int, tuple] = {}  # a windowed group's rectangles whole, and its boxes below, above
     local = np.full(n, -1)  # a box's index among the boxes of one layer of a group
     recent: dict[bytes, Layer] = {}  # layers by their boxes, oldest first
     work = 0
@@ -137,9 +137,8 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
 
     def settle(level: Level, index: int, t: float) -> Level:
         """A windowed group's level with every loop named, or the group computed whole."""
-        full, members = whole[index]
-        g_low, g_high = low_a[members], high_a[members]
-        layers = (in_plane(members[g_low < t]), in_plane(members[g_high > t]))
+        full, below, above = whole[index]
+        layers = (in_plane(below), in_plane(above))
         return name_crossing(level, layers, groups[index][2]) or level_structures([full])[0]
 
     def in_plane(boxes: np.ndarray) -> Layer:
@@ -182,12 +181,13 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
                 continue
             members = np.array(group)
             g_low, g_high = low_a[members], high_a[members]
-            full = (rects[members[g_low < t]], rects[members[g_high > t]], None)
+            below, above = members[g_low < t], members[g_high > t]
+            full = (rects[below], rects[above], None)
             windowed = (
                 _windowed(rects[members], g_low, g_high, t) if len(group) >= WINDOW_FROM else None
             )
             if windowed is not None:
-                whole[len(groups)] = (full, members)
+                whole[len(groups)] = (full, below, above)
             groups.append(windowed or full)
             events.append((t, None, len(groups) - 1))
             work += (2 * len(groups[-1][0]) + 2 * len(groups[-1][1]) + 2) ** 2
