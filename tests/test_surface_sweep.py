@@ -350,6 +350,11 @@ def test_pieces_with_cells_meeting_at_a_corner_are_found():
     )
     layer = crossing.Layer(rects, np.array([0, 1, 2, 2]))
     assert layer.pinched == {0: [(1.0, 1.0, (SE, NW))], 1: [(1.0, 1.0, (SE, NW))]}
+    # Only rectangles with a corner on another's opposite corner need trying.
+    tied = crossing.corner_ties(rects)
+    assert tied.tolist() == [True, True, False, False]
+    assert crossing.Layer(rects, np.array([0, 1, 2, 2]), tied).pinched == layer.pinched
+    assert crossing.Layer(rects, np.array([0, 1, 2, 2]), ~tied).pinched == {}
     # Corners that meet where a third rectangle covers the cells between: no pinch.
     filled = np.concatenate([rects[:2], [[[0, 1], [1, 2]]]])
     assert crossing.Layer(filled, np.array([0, 0, 0])).pinched == {}

@@ -30,12 +30,14 @@ HOLE_MASK = 0b1011  # a hole's lowest corner bounds the three cells but the nort
 class Layer:
     """A group's rectangles just below or just above an event, with their pieces.
 
-    ``labels`` are the rectangles' components through area.  What naming
-    loops needs of the layer is computed when first asked for.
+    ``labels`` are the rectangles' components through area.  ``tied``, when
+    given, marks the rectangles that may have a corner on another's opposite
+    corner (:func:`corner_ties`): only those are tried for pinches.  What
+    naming loops needs of the layer is computed when first asked for.
     """
 
-    def __init__(self, rects: np.ndarray, labels: np.ndarray) -> None:
-        self.rects, self.labels = rects, labels
+    def __init__(self, rects: np.ndarray, labels: np.ndarray, tied: np.ndarray | None = None):
+        self.rects, self.labels, self.tied = rects, labels, tied
         self._lowest: list | None = None
         self._voids: Voids | None = None
         self._pinched: dict | None = None
@@ -70,15 +72,18 @@ class Layer:
         those are tried.
         """
         if self._pinched is None:
+            self._pinched = {}
             rects = self.rects
-            (x0, y0), (x1, y1) = rects[:, 0].T, rects[:, 1].T
+            tried_rects = rects if self.tied is None else rects[self.tied]
+            if not len(tried_rects):
+                return self._pinched
+            (x0, y0), (x1, y1) = tried_rects[:, 0].T, tried_rects[:, 1].T
             tried = np.concatenate(
                 [
                     np.intersect1d(x1 + 1j * y1, x0 + 1j * y0),
                     np.intersect1d(x0 + 1j * y1, x1 + 1j * y0),
                 ]
             )
-            self._pinched = {}
             for x, y in zip(tried.real.tolist(), tried.imag.tolist()):
                 cover = [covering(rects, x, y, q) for q in (SW, SE, NE, NW)]
                 sw, se, ne, nw = (bool(c.any()) for c in cover)
@@ -89,6 +94,18 @@ class Layer:
                     ):
                         self._pinched.setdefault(label, []).append((x, y, empty))
         return self._pinched
+
+
+def corner_ties(rects: np.ndarray) -> np.ndarray:
+    """Which of ``rects`` have a corner where another has the opposite corner.
+
+    Only these can meet another rectangle at a corner alone (a covered cell's
+    corner there is its rectangle's corner), so only these are tried for
+    pinches; on models without exact ties there are none.
+    """
+    (x0, y0), (x1, y1) = rects[:, 0].T, rects[:, 1].T
+    sw, ne, nw, se = x0 + 1j * y0, x1 + 1j * y1, x0 + 1j * y1, x1 + 1j * y0
+    return np.isin(sw, ne) | np.isin(ne, sw) | np.isin(nw, se) | np.isin(se, nw)
 
 
 def covering(rects: np.ndarray, x: float, y: float, quadrant: int) -> np.ndarray:

@@ -41,7 +41,7 @@ import numpy as np
 from reeb_scad.connectivity import label_components, ranges
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
-from reeb_scad.sweep.crossing import NE_MASK, Layer, name_crossing
+from reeb_scad.sweep.crossing import NE_MASK, Layer, corner_ties, name_crossing
 from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
 from reeb_scad.sweep.solid import by_level
 
@@ -76,6 +76,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
     low_a, high_a = boxes[:, 0, axis], boxes[:, 1, axis]
     low, high = low_a.tolist(), high_a.tolist()
     corner = rects[:, 0, :].tolist()
+    tied = corner_ties(rects)  # only these boxes can meet another at a corner alone
     levels = np.unique(np.concatenate([low_a, high_a]))
     heights = levels.tolist()
     # The boxes starting or ending at each level (ends numbered n + box).
@@ -158,7 +159,7 @@ def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
         mine = np.repeat(np.arange(len(boxes)), counts)
         keep = other >= 0
         pairs = np.stack([mine[keep], other[keep]], 1)
-        layer = recent[key] = Layer(rects[boxes], label_components(len(boxes), pairs))
+        layer = recent[key] = Layer(rects[boxes], label_components(len(boxes), pairs), tied[boxes])
         if len(recent) > RECENT_LAYERS:
             del recent[next(iter(recent))]
         return layer
