@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from collections.abc import Sequence
 
 from reeb_scad import api
@@ -42,16 +43,28 @@ methods that disagree for no known reason), 2 bad usage.
 """
 
 MAX_WARNINGS = 20
-PROGRESS_FROM = 100_000  # boxes: report the sweep's progress on stderr from this size
+PROGRESS_AFTER = 2.0  # seconds: a sweep that runs this long reports its progress on stderr
+PROGRESS_PERIOD = 2.0  # seconds between reports
 
 
-def _progress(done: int, total: int) -> None:
-    if done:
-        print(
-            f"reeb-scad: sweep {100 * done // total}% ({done} of {total} heights)",
-            file=sys.stderr,
-            flush=True,
-        )
+class _Progress:
+    """Reports a sweep's progress on stderr, from PROGRESS_AFTER seconds into it on.
+
+    The sweeps call it every few heights; most runs end before it says anything.
+    """
+
+    def __init__(self) -> None:
+        self.next = time.monotonic() + PROGRESS_AFTER
+
+    def __call__(self, done: int, total: int) -> None:
+        now = time.monotonic()
+        if done and now >= self.next:
+            self.next = now + PROGRESS_PERIOD
+            print(
+                f"reeb-scad: sweep {100 * done // total}% ({done} of {total} heights)",
+                file=sys.stderr,
+                flush=True,
+            )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -179,7 +192,7 @@ def _run(args: argparse.Namespace) -> int:
         domain=args.domain,
         method=args.method,
         raw=args.raw,
-        progress=_progress if len(model) >= PROGRESS_FROM else None,
+        progress=_Progress(),
     )
     if not _report(graph.graph["warnings"], args.strict):
         return 1

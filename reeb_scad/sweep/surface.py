@@ -45,7 +45,7 @@ from reeb_scad.sweep.crossing import NE_MASK, Layer, corner_ties, name_crossing
 from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
 from reeb_scad.sweep.solid import by_level
 
-PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
+PROGRESS_EVERY = 200  # heights between calls of a progress callback (each costs far more here)
 
 RECENT_LAYERS = 4  # layers kept for the events that follow
 
