@@ -261,39 +261,26 @@ def test_usage_errors_for_mesh_options(torus):
     assert run(torus, "--compare", "--json", "-").returncode == 2
 
 
-def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path):
+@pytest.mark.parametrize("domain", ["solid", "surface"])
+def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path, domain):
     from reeb_scad import cli
-    from reeb_scad.sweep import solid
+    from reeb_scad.sweep import solid, surface
 
     monkeypatch.setattr(cli, "PROGRESS_AFTER", 0.0)
     monkeypatch.setattr(cli, "PROGRESS_PERIOD", 0.0)
-    monkeypatch.setattr(solid, "PROGRESS_EVERY", 50)
+    monkeypatch.setattr(solid if domain == "solid" else surface, "PROGRESS_EVERY", 50)
     path = tmp_path / "row.scad"
     # A staircase: each cube rests on half of the one below (boxes touching
     # nothing are not swept one by one, so they would report no progress).
     path.write_text("".join(f"translate([{i / 2}, 0, {i}]) cube(1);\n" for i in range(100)))
-    assert cli.main([str(path), "--json", str(tmp_path / "g.json")]) == 0
+    args = [str(path), "--domain", domain, "--json", str(tmp_path / "g.json")]
+    assert cli.main(args) == 0
     err = capsys.readouterr().err.splitlines()
     assert err == [f"reeb-scad: sweep {p}% ({d} of 101 heights)" for p, d in ((49, 50), (99, 100))]
     # A sweep that ends before PROGRESS_AFTER says nothing.
     monkeypatch.setattr(cli, "PROGRESS_AFTER", 60.0)
-    assert cli.main([str(path), "--json", str(tmp_path / "g.json")]) == 0
-    assert capsys.readouterr().err == ""
-
-
-def test_progress_of_the_surface_sweep(capsys, monkeypatch, tmp_path):
-    from reeb_scad import cli
-    from reeb_scad.sweep import surface
-
-    monkeypatch.setattr(cli, "PROGRESS_AFTER", 0.0)
-    monkeypatch.setattr(cli, "PROGRESS_PERIOD", 0.0)
-    monkeypatch.setattr(surface, "PROGRESS_EVERY", 50)
-    path = tmp_path / "row.scad"
-    path.write_text("".join(f"translate([{i / 2}, 0, {i}]) cube(1);\n" for i in range(100)))
-    args = [str(path), "--domain", "surface", "--json", str(tmp_path / "g.json")]
     assert cli.main(args) == 0
-    err = capsys.readouterr().err.splitlines()
-    assert err == [f"reeb-scad: sweep {p}% ({d} of 101 heights)" for p, d in ((49, 50), (99, 100))]
+    assert capsys.readouterr().err == ""
 
 
 def test_surface_domain_of_the_sweep(models_dir):
