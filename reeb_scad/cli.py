@@ -38,8 +38,9 @@ OpenSCAD, with literal arguments.  Boxes are connected through a shared face
 or volume, never through an edge or corner alone.  The solid graph follows
 the cross-sections; the surface graph follows their boundary curves, which
 is what mesh methods compute (the two differ where a cross-section has a
-hole).  Exit status: 0 done, 1 bad input or output (or, with --compare,
-methods that disagree for no known reason), 2 bad usage.
+hole).  A sweep running longer than two seconds reports its progress on
+standard error.  Exit status: 0 done, 1 bad input or output (or, with
+--compare, methods that disagree for no known reason), 2 bad usage.
 """
 
 MAX_WARNINGS = 20
