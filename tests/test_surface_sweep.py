@@ -244,6 +244,26 @@ def test_corner_touching_rectangles_are_two_loops():
     assert sorted((len(d), len(u)) for d, u, _ in components) == [(0, 1), (0, 1)]
 
 
+def test_boxes_sharing_no_area_are_spheres_of_their_own():
+    # A bar, a cube on its edge (an edge contact only), a cube far off, and a
+    # stack of two that does share a face.
+    boxes = np.array(
+        [
+            [[0, 0, 0], [3, 1, 1]],
+            [[3, 1, 0], [4, 2, 1]],
+            [[9, 9, 0], [10, 10, 1]],
+            [[5, 5, 0], [6, 6, 1]],
+            [[5, 5, 1], [6, 6, 3]],
+        ],
+        float,
+    )
+    for axis in range(3):
+        graph = reeb_scad.reeb_graph(boxes, axis, domain="surface")
+        kinds = sorted(kind for _, kind in graph.nodes(data="kind"))
+        assert kinds == ["max"] * 4 + ["min"] * 4 and graph.number_of_edges() == 4
+        assert same_graph(graph, surface_oracle_graph(boxes, axis))
+
+
 def test_a_hole_filled_in_a_big_plate_is_settled_in_a_window(monkeypatch):
     """A 6x6 plate of cubes with a hole, filled from z=1: only the hole's loop changes."""
     plate = [[[i, j, 0], [i + 1, j + 1, 2]] for i in range(6) for j in range(6) if (i, j) != (2, 2)]

@@ -101,7 +101,7 @@ def sweep_solid(
         result = _sweep(
             ordered[kept], number[pairs], dims, axis, trace, trace_labels, progress, original
         )
-        _add_lone_boxes(result.graph, ordered[~touched], axis)
+        add_lone_boxes(result.graph, ordered[~touched], axis)
         return _renumbered(result, original)
     finally:
         if paused:
@@ -123,16 +123,17 @@ def _renumbered(result: SweepResult, original: list[int]) -> SweepResult:
     return result
 
 
-def _add_lone_boxes(raw: RawGraph, boxes: np.ndarray, axis: int) -> None:
+def add_lone_boxes(raw: RawGraph, boxes: np.ndarray, axis: int) -> None:
     """A minimum, a maximum and the arc between them for each of ``boxes``."""
     count, first = len(boxes), len(raw.heights)
     heights = np.concatenate([boxes[:, 0, axis], boxes[:, 1, axis]])
     points = np.tile((boxes[:, 0, :] + boxes[:, 1, :]) / 2, (2, 1))
     points[:, axis] = heights
     bottom = first + np.arange(count)
-    raw.heights = np.concatenate([raw.heights, heights])
-    raw.points = np.concatenate([raw.points, points])
-    raw.arcs = np.concatenate([raw.arcs, np.stack([bottom, bottom + count], axis=1)])
+    raw.heights = np.concatenate([np.asarray(raw.heights, np.float64), heights])
+    raw.points = np.concatenate([np.asarray(raw.points, np.float64).reshape(-1, 3), points])
+    arcs = np.asarray(raw.arcs, np.int64).reshape(-1, 2)
+    raw.arcs = np.concatenate([arcs, np.stack([bottom, bottom + count], axis=1)])
 
 
 def _sweep(

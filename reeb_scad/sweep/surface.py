@@ -5,10 +5,12 @@ set of boundary loops of the cross-section; at a critical height t it is the
 horizontal faces at t together with the walls meeting them.  Each loop is an
 arc, from the level component it leaves to the one it reaches.
 
-Only what an event touches is examined.  At height t the boxes that start or
-end there, and everything connected to them at t (through area, below, above
-or across the plane t), form a *group*; every other component of the
-cross-section goes through t unchanged, and so do its loops.  For a group the
+A box that shares area with no other is a surface of its own, a sphere: it
+is not swept.  Of the others, only what an event touches is examined.  At
+height t the boxes that start or end there, and everything connected to them
+at t (through area, below, above or across the plane t), form a *group*;
+every other component of the cross-section goes through t unchanged, and so
+do its loops.  For a group the
 two layers of cells just below and just above t, on the grid of the group's
 own coordinates, give the loops below, the loops above and the level
 components at t (:mod:`reeb_scad.sweep.levels`).
@@ -43,7 +45,7 @@ from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.crossing import NE_MASK, Layer, corner_ties, name_crossing
 from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
-from reeb_scad.sweep.solid import by_level
+from reeb_scad.sweep.solid import add_lone_boxes, by_level
 
 PROGRESS_EVERY = 200  # heights between calls of a progress callback (each costs far more here)
 
@@ -61,15 +63,25 @@ def sweep_surface(boxes: np.ndarray, axis: int = 2, *, contacts=None, progress=N
     try:
         boxes = np.asarray(boxes, dtype=np.float64)
         pairs, dims = touching_pairs(boxes) if contacts is None else contacts
-        return _sweep(boxes, axis, pairs, dims, progress)
+        # A box sharing area with no other is a surface of its own, a sphere:
+        # a minimum, a maximum and one arc, made with numpy.  (Edge and
+        # corner contacts join no surfaces.)  The others are swept.
+        area = pairs[dims >= 2]
+        touched = np.zeros(len(boxes), bool)
+        touched[area.ravel()] = True
+        number = np.cumsum(touched) - 1
+        raw = _sweep(boxes[touched], axis, number[area], progress) if touched.any() else RawGraph()
+        add_lone_boxes(raw, boxes[~touched], axis)
+        return raw
     finally:
         if paused:
             gc.enable()
 
 
-def _sweep(boxes: np.ndarray, axis: int, pairs, dims, progress) -> RawGraph:
+def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph:
+    """The surface sweep of ``boxes`` that share area as the pairs ``area`` say."""
     n = len(boxes)
-    indptr, neighbours = adjacency(n, pairs[dims >= 2])
+    indptr, neighbours = adjacency(n, area)
     ptr, nb = indptr.tolist(), neighbours.tolist()
     plane = [a for a in range(3) if a != axis]
     rects = boxes[:, :, plane]
