@@ -88,6 +88,7 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
     low_a, high_a = boxes[:, 0, axis], boxes[:, 1, axis]
     low, high = low_a.tolist(), high_a.tolist()
     corner = rects[:, 0, :].tolist()
+    middle = rects.mean(axis=1).tolist()
     tied = corner_ties(rects)  # only these boxes can meet another at a corner alone
     levels = np.unique(np.concatenate([low_a, high_a]))
     heights = levels.tolist()
@@ -124,8 +125,7 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
             if seed is not None:  # a box on its own: a rectangle's loop starts or ends
                 x, y = corner[seed]
                 key = (x, y, NE_MASK)
-                c = rects[seed].mean(axis=0)
-                node = raw.add_node(t, point(float(c[0]), float(c[1]), t))
+                node = raw.add_node(t, point(*middle[seed], t))
                 if low[seed] == t:
                     live[key] = node
                 else:
