@@ -10,10 +10,9 @@ is not swept.  Of the others, only what an event touches is examined.  At
 height t the boxes that start or end there, and everything connected to them
 at t (through area, below, above or across the plane t), form a *group*;
 every other component of the cross-section goes through t unchanged, and so
-do its loops.  For a group the
-two layers of cells just below and just above t, on the grid of the group's
-own coordinates, give the loops below, the loops above and the level
-components at t (:mod:`reeb_scad.sweep.levels`).
+do its loops.  For a group the two layers of cells just below and just above
+t, on the grid of the group's own coordinates, give the loops below, the
+loops above and the level components at t (:mod:`reeb_scad.sweep.levels`).
 
 Loops are carried from one event to the next by a key that does not depend on
 which boxes were around when the loop was found: its lowest corner (in x,
