@@ -162,6 +162,20 @@ def test_windows_round_holes_match_surface_oracle(margin, boxes, axis):
         _agrees_with_oracle(boxes, axis)
 
 
+@pytest.mark.parametrize("margin", [1e-3, 0.25])
+@settings(max_examples=60)
+@given(boxes=st.sampled_from([1, 8]).flatmap(lambda across: framed_boxes(across=across)), axis=AXIS)
+def test_regions_told_by_the_last_labelling_match_surface_oracle(margin, boxes, axis):
+    """Frames and cubes, every group in a window first, and no cell let out along a
+    straight line: the region by a loop reaching the window's edge is told by the
+    layer labelled last where it can be, or labelled."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
+        patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
+        patch.setattr(crossing, "escapes", lambda *args: False)
+        _agrees_with_oracle(boxes, axis)
+
+
 def _agrees_with_peers(boxes, axis):
     ours = reeb_scad.reeb_graph(boxes, axis, domain="surface")
     mesh = mesh_boxes(boxes).mesh

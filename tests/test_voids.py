@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 
 from reeb_scad.connectivity import label_components
 from reeb_scad.sweep.fans import NE, NW, SE, SW
-from reeb_scad.sweep.voids import Voids
+from reeb_scad.sweep.voids import Voids, carried_region
 
 
 def _grid_holes(rects):
@@ -59,22 +59,101 @@ def layers(draw):
 def test_every_cell_finds_its_hole_and_lowest_corner(rects):
     voids = Voids(rects)
     xs, ys, expected = _grid_holes(rects)
-    nx, ny = expected.shape
+    for i, j, x, y, quadrant in _cells_and_vertices(xs, ys):
+        assert voids.lowest_corner(x, y, quadrant) == expected[i, j], (i, j, quadrant)
+
+
+def _cells_and_vertices(xs, ys):
+    """Each cell of the grid with a ring outside, asked through a vertex of each
+    kind and through its middle (on no coordinate of the grid)."""
+    nx, ny = len(xs) + 1, len(ys) + 1
     for i in range(nx):
         for j in range(ny):
             # Cell (i, j) is north-east of vertex (xs[i-1], ys[j-1]), south-west
-            # of (xs[i], ys[j]), and so on; ask through a vertex of each kind.
+            # of (xs[i], ys[j]), and so on.
             x_lo = xs[i - 1] if i > 0 else xs[0] - 1
             x_hi = xs[i] if i < nx - 1 else xs[-1] + 1
             y_lo = ys[j - 1] if j > 0 else ys[0] - 1
             y_hi = ys[j] if j < ny - 1 else ys[-1] + 1
-            for x, y, quadrant in (
-                (x_lo, y_lo, NE),
-                (x_hi, y_hi, SW),
-                (x_lo, y_hi, SE),
-                (x_hi, y_lo, NW),
-            ):
-                assert voids.lowest_corner(x, y, quadrant) == expected[i, j], (i, j, quadrant)
+            asked = [(x_lo, y_lo, NE), (x_hi, y_hi, SW), (x_lo, y_hi, SE), (x_hi, y_lo, NW)]
+            asked += [((x_lo + x_hi) / 2, (y_lo + y_hi) / 2, q) for q in (SW, SE, NE, NW)]
+            for x, y, quadrant in asked:
+                yield i, j, float(x), float(y), quadrant
+
+
+@st.composite
+def changed_layers(draw):
+    """A layer, and the rectangles it loses and gains to make a second one."""
+    pool = draw(layers())
+    count = len(pool)
+    first = draw(st.sets(st.integers(0, count - 1), min_size=1))
+    flips = draw(st.sets(st.integers(0, count - 1), max_size=3))
+    second = first ^ flips or first
+    return pool, sorted(first), sorted(second)
+
+
+@settings(max_examples=300)
+@given(changed_layers())
+def test_a_region_carried_from_another_layer_is_the_region_there(case):
+    pool, first, second = case
+    lost = pool[sorted(set(first) - set(second))].reshape(-1, 4).tolist()
+    gained = pool[sorted(set(second) - set(first))].reshape(-1, 4).tolist()
+    voids = Voids(pool[first])
+    xs, ys, expected = _grid_holes(pool[second])
+    for i, j, x, y, quadrant in _cells_and_vertices(xs, ys):
+        if expected[i, j] is False:
+            continue  # only empty cells are asked
+        told, corner = carried_region(voids, lost, gained, x, y, quadrant)
+        if told:
+            assert corner == expected[i, j], (i, j, quadrant)
+        else:  # nothing changed near a region of the first layer: it is told
+            assert lost or gained, (i, j, quadrant)
+
+
+def test_a_hole_cut_in_two_keeps_the_part_holding_the_cell():
+    ring = [[[0, 0], [5, 1]], [[0, 3], [5, 4]], [[0, 1], [1, 3]], [[4, 1], [5, 3]]]
+    voids = Voids(np.array(ring, float))
+    bar = [2.0, 1.0, 3.0, 3.0]  # splits the hole (1..4, 1..3) into two
+    assert carried_region(voids, [], [bar], 3.5, 2.0, NE) == (True, (3.0, 1.0))
+    assert carried_region(voids, [], [bar], 1.5, 2.0, NE) == (True, (1.0, 1.0))
+    # A lost wall may open the hole: not told.
+    assert carried_region(voids, [[4.0, 1.0, 5.0, 3.0]], [], 1.5, 2.0, NE) == (False, None)
+
+
+def test_a_hole_is_cut_in_two_across_a_narrow_neck():
+    # Slabs 1..2 and 3..4 are alike, with a narrower one between: not one cell.
+    ring = [[[0, 0], [5, 1]], [[0, 3], [5, 4]], [[0, 1], [1, 3]], [[4, 1], [5, 3]]]
+    voids = Voids(np.array(ring + [[[2, 2], [3, 3]]], float))
+    neck = [2.0, 1.0, 3.0, 2.0]
+    assert carried_region(voids, [], [neck], 3.5, 2.0, NE) == (True, (3.0, 1.0))
+    assert carried_region(voids, [], [neck], 1.5, 2.0, NE) == (True, (1.0, 1.0))
+
+
+def test_parts_of_a_cut_hole_meeting_at_a_point_are_apart():
+    ring = [[[0, 0], [5, 1]], [[0, 3], [5, 4]], [[0, 1], [1, 3]], [[4, 1], [5, 3]]]
+    voids = Voids(np.array(ring, float))
+    cuts = [[2.0, 1.0, 3.0, 2.0], [1.0, 2.0, 2.0, 3.0]]  # leave (1..2, 1..2) alone
+    assert carried_region(voids, [], cuts, 1.5, 1.5, NE) == (True, (1.0, 1.0))
+    assert carried_region(voids, [], cuts, 3.5, 2.5, NE) == (True, (2.0, 2.0))
+
+
+def test_a_cut_hole_is_cornered_at_its_lowest_cell_in_its_leftmost_column():
+    # The hole's leftmost column has a wide cell low down and a narrow one above.
+    ring = [[[0, 0], [5, 1]], [[0, 3], [5, 4]], [[0, 1], [1, 3]], [[4, 1], [5, 3]]]
+    walls = [[[1, 1.5], [2, 2]], [[2, 1.5], [3, 1.75]]]
+    voids = Voids(np.array(ring + walls, float))
+    cells, _ = voids.cells(voids.region(1.5, 1.2, NE))
+    assert [1.0, 1.0, 3.0, 1.5] in cells and [1.0, 2.0, 2.0, 3.0] in cells
+    told = carried_region(voids, [], [[3.5, 2.5, 4.0, 3.0]], 3.2, 1.2, NE)
+    assert told == (True, (1.0, 1.0))
+
+
+def test_the_outside_stays_unbounded_unless_a_rectangle_gained_meets_it():
+    ring = [[[0, 0], [5, 1]], [[0, 3], [5, 4]], [[0, 1], [1, 3]], [[4, 1], [5, 3]]]
+    voids = Voids(np.array(ring, float))
+    assert carried_region(voids, [[0.0, 0.0, 5.0, 1.0]], [], -1.0, 2.0, NE) == (True, None)
+    assert carried_region(voids, [], [[2.0, 2.0, 3.0, 3.0]], -1.0, 2.0, NE) == (True, None)
+    assert carried_region(voids, [], [[-3.0, 0.0, 0.0, 4.0]], -3.5, 2.0, NE) == (False, None)
 
 
 def test_a_frame_has_one_hole_cornered_inside_it():

@@ -12,6 +12,10 @@ it is, and give its key: the outer loop's lowest corner is P's, a hole's is
 V's.  A loop through a vertex where two covered cells meet only at a corner
 borders an empty cell there that lies in V; where there is none, the loop
 has no such vertex.
+
+Labelling a layer's empty regions costs milliseconds.  A cell's region is
+first tried along a straight line out, then told by the layer labelled last
+where the boxes gained and lost since allow (:class:`LastVoids`).
 """
 
 from __future__ import annotations
@@ -21,10 +25,56 @@ import numpy as np
 from reeb_scad.connectivity import UnionFind
 from reeb_scad.sweep.fans import NE, NW, SE, SW
 from reeb_scad.sweep.levels import Level
-from reeb_scad.sweep.voids import Voids
+from reeb_scad.sweep.voids import Voids, carried_region
 
 NE_MASK = 4  # an outer loop's lowest corner bounds the north-east cell only
 HOLE_MASK = 0b1011  # a hole's lowest corner bounds the three cells but the north-east one
+
+
+class LastVoids:
+    """The empty regions of the layer labelled last, to tell regions of the next layers.
+
+    Layers are sorted arrays of box numbers into ``rects``.  Consecutive
+    layers of a big group differ by a few boxes, and what the last labelling
+    tells of a layer (:func:`~reeb_scad.sweep.voids.carried_region`) often
+    spares labelling it.
+    """
+
+    def __init__(self, rects: np.ndarray) -> None:
+        self.rects = rects
+        self.last: tuple[int, np.ndarray, Voids] | None = None  # (serial, boxes, voids)
+
+    def add(self, boxes: np.ndarray, voids: Voids) -> None:
+        self.last = (self.last[0] + 1 if self.last else 0, boxes, voids)
+
+    def region(self, boxes: np.ndarray, x: float, y: float, quadrant: int, changes: dict):
+        """What the last labelling tells of the region of layer ``boxes`` holding the
+        empty cell at ``quadrant`` of (x, y): ``(True, its lowest corner)``, the
+        corner ``None`` for the unbounded region, or ``(False, None)``.
+
+        ``changes`` keeps the rectangles lost and gained since the layer
+        labelled last (by its serial number), for the next cell of the same
+        layer.
+        """
+        if self.last is None:
+            return False, None
+        serial, other, voids = self.last
+        if serial not in changes:
+            changes[serial] = (
+                self.rects[_minus(other, boxes)].reshape(-1, 4).tolist(),
+                self.rects[_minus(boxes, other)].reshape(-1, 4).tolist(),
+            )
+        lost, gained = changes[serial]
+        return carried_region(voids, lost, gained, x, y, quadrant)
+
+
+def _minus(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The numbers of sorted ``a`` not in sorted ``b`` (both without repeats)."""
+    if not len(b):
+        return a
+    at = np.searchsorted(b, a)
+    at[at == len(b)] = 0
+    return a[b[at] != a]
 
 
 class Layer:
@@ -32,12 +82,23 @@ class Layer:
 
     ``labels`` are the rectangles' components through area.  ``tied``, when
     given, marks the rectangles that may have a corner on another's opposite
-    corner (:func:`corner_ties`): only those are tried for pinches.  What
-    naming loops needs of the layer is computed when first asked for.
+    corner (:func:`corner_ties`): only those are tried for pinches.  With
+    ``boxes`` (the rectangles' numbers, sorted) and ``last``, empty regions
+    may be told from the layer labelled last before this one's are labelled.
+    What naming loops needs of the layer is computed when first asked for.
     """
 
-    def __init__(self, rects: np.ndarray, labels: np.ndarray, tied: np.ndarray | None = None):
+    def __init__(
+        self,
+        rects: np.ndarray,
+        labels: np.ndarray,
+        tied: np.ndarray | None = None,
+        boxes: np.ndarray | None = None,
+        last: LastVoids | None = None,
+    ):
         self.rects, self.labels, self.tied = rects, labels, tied
+        self.boxes, self.last = boxes, last
+        self._changes: dict = {}  # the rectangles lost and gained since the last labelling
         self._lowest: list | None = None
         self._voids: Voids | None = None
         self._pinched: dict | None = None
@@ -60,7 +121,16 @@ class Layer:
     def voids(self) -> Voids:
         if self._voids is None:
             self._voids = Voids(self.rects)
+            if self.last is not None:
+                self.last.add(self.boxes, self._voids)
         return self._voids
+
+    def told_region(self, x: float, y: float, quadrant: int) -> tuple[bool, tuple | None]:
+        """``(True, lowest corner)`` of the region holding an empty cell (``None`` for
+        the unbounded one) if the layer labelled last tells it; else ``(False, None)``."""
+        if self._voids is not None or self.last is None:
+            return False, None
+        return self.last.region(self.boxes, x, y, quadrant, self._changes)
 
     @property
     def pinched(self) -> dict:
@@ -173,9 +243,13 @@ def name_crossing(level: Level, layers: tuple[Layer, Layer], window) -> Level | 
         label = int(layer.labels[cover[0]])
         quadrant = _lowest_bit(empty)
         pinches = layer.pinched.get(label, ())
-        if not pinches and escapes(layer.rects, x, y, quadrant):
-            hole = None  # the cell is in the unbounded region: an outer loop
-        else:
+        told, hole = False, None
+        if not pinches:
+            if escapes(layer.rects, x, y, quadrant):
+                told = True  # the cell is in the unbounded region: an outer loop
+            else:
+                told, hole = layer.told_region(x, y, quadrant)
+        if not told:
             voids = layer.voids
             region = voids.region(x, y, quadrant)
             if region is None:  # cannot happen: the cell is empty in the window

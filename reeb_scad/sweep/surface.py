@@ -42,7 +42,7 @@ import numpy as np
 from reeb_scad.connectivity import label_components, ranges
 from reeb_scad.contacts import adjacency, touching_pairs
 from reeb_scad.graph import RawGraph
-from reeb_scad.sweep.crossing import NE_MASK, Layer, corner_ties, name_crossing
+from reeb_scad.sweep.crossing import NE_MASK, LastVoids, Layer, corner_ties, name_crossing
 from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
 from reeb_scad.sweep.solid import add_lone_boxes, by_level
 
@@ -116,6 +116,7 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
     whole: dict[int, tuple] = {}  # a windowed group's rectangles whole, and its boxes below, above
     local = np.full(n, -1)  # a box's index among the boxes of one layer of a group
     recent: dict[bytes, Layer] = {}  # layers by their boxes, oldest first
+    last_voids = LastVoids(rects)  # the empty regions labelled last
     work = 0
 
     def flush() -> None:
@@ -170,7 +171,8 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
         mine = np.repeat(np.arange(len(boxes)), counts)
         keep = other >= 0
         pairs = np.stack([mine[keep], other[keep]], 1)
-        layer = recent[key] = Layer(rects[boxes], label_components(len(boxes), pairs), tied[boxes])
+        labels = label_components(len(boxes), pairs)
+        layer = recent[key] = Layer(rects[boxes], labels, tied[boxes], boxes, last_voids)
         if len(recent) > RECENT_LAYERS:
             del recent[next(iter(recent))]
         return layer

@@ -27,6 +27,7 @@ class Voids:
         xs = np.unique(rects[:, :, 0])
         ys = np.unique(rects[:, :, 1])
         self.xs, self.ys = xs, ys
+        self._cells: dict[int, tuple] = {}
         stride = len(ys) + 2  # one slab's keys: (slab + 1) * stride + (rank + 1)
         self.stride = stride
         r0, r1 = np.searchsorted(ys, rects[:, 0, 1]), np.searchsorted(ys, rects[:, 1, 1])
@@ -120,6 +121,45 @@ class Voids:
         cx, cy = self.corner[region]
         return float(cx), float(cy)
 
+    def cells(self, region: int) -> tuple[list, tuple[float, float, float, float]]:
+        """A bounded region as rectangles (x0, y0, x1, y1), and its bounding box.
+
+        The rectangles are its intervals, those alike in neighbouring slabs
+        made one; they meet only along vertical sides.
+        """
+        if region not in self._cells:
+            mine = self.label == region
+            slab, low, high = self.slab[mine], self.low[mine], self.high[mine]
+            order = np.lexsort((slab, high, low))
+            slab, low, high = slab[order], low[order], high[order]
+            first = np.r_[
+                True, (low[1:] != low[:-1]) | (high[1:] != high[:-1]) | (slab[1:] != slab[:-1] + 1)
+            ]
+            last = np.r_[first[1:], True]
+            xs, ys = self.xs, self.ys
+            cells = np.stack(
+                [xs[slab[first]], ys[low[first]], xs[slab[last] + 1], ys[high[first]]], 1
+            )
+            box = (
+                float(cells[:, 0].min()),
+                float(cells[:, 1].min()),
+                float(cells[:, 2].max()),
+                float(cells[:, 3].max()),
+            )
+            self._cells[region] = (cells.tolist(), box)
+        return self._cells[region]
+
+    def touches(self, region: int, rects: np.ndarray) -> bool:
+        """Whether any of ``rects`` ((k, 4): x0, y0, x1, y1, closed) meets a region."""
+        mine = self.label == region
+        slab, low, high = self.slab[mine], self.low[mine], self.high[mine]
+        # The region's intervals, open, with -inf and +inf at the ends.
+        xs = np.r_[-np.inf, self.xs, np.inf]
+        ys = np.r_[-np.inf, self.ys, np.inf]
+        x0, x1, y0, y1 = xs[slab + 1], xs[slab + 2], ys[low + 1], ys[high + 1]
+        r = rects[:, :, None]
+        return bool(((r[:, 0] < x1) & (r[:, 2] > x0) & (r[:, 1] < y1) & (r[:, 3] > y0)).any())
+
     def lowest_corner(self, x: float, y: float, quadrant: int):
         """The lowest corner of the hole holding the cell at ``quadrant`` of the vertex (x, y).
 
@@ -127,3 +167,96 @@ class Voids:
         """
         region = self.region(x, y, quadrant)
         return False if region is None else self.hole_corner(region)
+
+
+def carried_region(
+    voids: Voids, lost: list, gained: list, x: float, y: float, quadrant: int
+) -> tuple[bool, tuple[float, float] | None]:
+    """The region holding an empty cell in a layer that differs from the layer of
+    ``voids`` by the rectangles ``lost`` and ``gained`` ((x0, y0, x1, y1) each),
+    when ``voids`` tells it without labelling the layer.
+
+    ``(True, lowest corner)`` (the corner ``None`` for the unbounded region),
+    or ``(False, None)``.  Let R be the labelled region holding the cell.
+
+    - R unbounded, and no gained rectangle meets it: R is empty in the layer
+      too, so the cell's region there is unbounded.  (Lost rectangles only
+      join regions.)
+    - R a hole, and no lost rectangle touches its bounding box: every
+      rectangle walling R in is in the layer, so the cell's region there is
+      the part of R outside the gained rectangles that holds the cell.
+    """
+    region = voids.region(x, y, quadrant)
+    if region is None:
+        return False, None
+    if voids.unbounded[region]:
+        if gained and voids.touches(region, np.array(gained)):
+            return False, None
+        return True, None
+    cells, box = voids.cells(region)
+    if any(_meets(r, box) for r in lost):
+        return False, None
+    cuts = [r for r in gained if _meets(r, box)]
+    if not cuts:
+        return True, voids.hole_corner(region)
+    corner = _cut_hole(cells, cuts, x, y, quadrant)
+    return (False, None) if corner is None else (True, corner)
+
+
+def _meets(rect: list, box: tuple) -> bool:
+    """Whether two closed rectangles (x0, y0, x1, y1) meet."""
+    return rect[0] <= box[2] and rect[2] >= box[0] and rect[1] <= box[3] and rect[3] >= box[1]
+
+
+def _cut_hole(cells: list, cuts: list, x: float, y: float, quadrant: int):
+    """The lowest corner of the part of a hole outside ``cuts`` that holds the cell at
+    ``quadrant`` of (x, y); ``None`` if a cut covers that cell.
+
+    The hole is the union of ``cells`` (x0, y0, x1, y1), which meet only
+    along vertical sides (:meth:`Voids.cells`).  Each cell is split at the x
+    of every side of a cut, and each piece loses the y ranges of the cuts
+    spanning it.  Pieces sharing a stretch of a vertical line are connected.
+    """
+    splits = sorted({c[0] for c in cuts} | {c[2] for c in cuts})
+    pieces: list[tuple[float, float, float, float]] = []  # x0, x1, y0, y1
+    for cx0, cy0, cx1, cy1 in cells:
+        edges = [cx0, *(v for v in splits if cx0 < v < cx1), cx1]
+        for sx0, sx1 in zip(edges, edges[1:]):
+            spans = sorted(
+                (c[1], c[3])
+                for c in cuts
+                if c[0] <= sx0 and c[2] >= sx1 and c[1] < cy1 and c[3] > cy0
+            )
+            bottom = cy0
+            for lo, hi in spans:
+                if lo > bottom:
+                    pieces.append((sx0, sx1, bottom, lo))
+                bottom = max(bottom, hi)
+            if bottom < cy1:
+                pieces.append((sx0, sx1, bottom, cy1))
+    west, south = quadrant in (SW, NW), quadrant in (SW, SE)
+    start = next(
+        (
+            k
+            for k, (sx0, sx1, py0, py1) in enumerate(pieces)
+            if (sx0 < x <= sx1 if west else sx0 <= x < sx1)
+            and (py0 < y <= py1 if south else py0 <= y < py1)
+        ),
+        None,
+    )
+    if start is None:
+        return None
+    by_left: dict[float, list[int]] = {}
+    by_right: dict[float, list[int]] = {}
+    for k, (sx0, sx1, _, _) in enumerate(pieces):
+        by_left.setdefault(sx0, []).append(k)
+        by_right.setdefault(sx1, []).append(k)
+    seen = {start}
+    frontier = [start]
+    for k in frontier:
+        sx0, sx1, py0, py1 = pieces[k]
+        for m in (*by_left.get(sx1, ()), *by_right.get(sx0, ())):
+            if m not in seen and min(py1, pieces[m][3]) > max(py0, pieces[m][2]):
+                seen.add(m)
+                frontier.append(m)
+    return min((pieces[k][0], pieces[k][2]) for k in seen)
