@@ -13,6 +13,9 @@ every other component of the cross-section goes through t unchanged, and so
 do its loops.  For a group the two layers of cells just below and just above
 t, on the grid of the group's own coordinates, give the loops below, the
 loops above and the level components at t (:mod:`reeb_scad.sweep.levels`).
+A big group is kept, less the boxes that end, until an event touches it
+again; a search that reaches it takes it whole.  It may by then hold several
+components, and the loops of those the event does not touch go through.
 
 Loops are carried from one event to the next by a key that does not depend on
 which boxes were around when the loop was found: its lowest corner (in x,
@@ -101,7 +104,13 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
 
     raw = RawGraph()
     live: dict[tuple, int] = {}  # loop key -> the node its arc leaves from
-    seen = [-1] * n
+    seen = [-1] * n  # the level at which a box was last put in a group
+    # Big groups are kept, less the boxes that end, until an event touches
+    # them again: each is a union of whole components of the boxes present,
+    # so a search reaching one takes it whole instead of walking it.
+    kept: dict[int, set[int]] = {}  # id -> the group's boxes present since
+    owner = [-1] * n  # the kept group a present box is in
+    taken: dict[int, int] = {}  # kept group id -> the level it was last taken at
 
     def point(x: float, y: float, t: float) -> tuple[float, float, float]:
         p = [0.0, 0.0, 0.0]
@@ -180,22 +189,53 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
     for level, t in enumerate(heights):
         if progress is not None and level % PROGRESS_EVERY == 0:
             progress(level, len(heights))
+        starting = [box for box in at[level] if low[box] == t]
         for seed in at[level]:
-            if seen[seed] == level:
+            if seen[seed] == level or taken.get(owner[seed]) == level:
                 continue
             seen[seed] = level
-            group = [seed]
-            for box in group:  # breadth first over contacts present at t
-                for other in nb[ptr[box] : ptr[box + 1]]:
-                    if seen[other] != level and low[other] <= t <= high[other]:
-                        seen[other] = level
-                        group.append(other)
+            if owner[seed] in kept:  # a box of a kept group ends here
+                group, hit = [], [owner[seed]]
+            else:
+                group, hit = [seed], []  # and the kept groups reached
+            done = 0
+            while True:
+                while done < len(group):  # breadth first over contacts present at t
+                    box = group[done]
+                    done += 1
+                    for other in nb[ptr[box] : ptr[box + 1]]:
+                        if seen[other] != level and low[other] <= t <= high[other]:
+                            if owner[other] in kept:
+                                if owner[other] not in hit:
+                                    hit.append(owner[other])
+                                continue
+                            seen[other] = level
+                            group.append(other)
+                # Boxes starting here may touch a kept group only.
+                for box in starting:
+                    if seen[box] != level and any(
+                        owner[other] in hit and low[other] <= t <= high[other]
+                        for other in nb[ptr[box] : ptr[box + 1]]
+                    ):
+                        seen[box] = level
+                        group.append(box)
+                if done == len(group):
+                    break
+            for index in hit:
+                taken[index] = level
+                group.extend(kept.pop(index))
             if len(group) == 1:
                 events.append((t, seed, -1))
                 continue
             members = np.array(group)
             g_low, g_high = low_a[members], high_a[members]
             below, above = members[g_low < t], members[g_high > t]
+            if hit or len(group) >= WINDOW_FROM:
+                index = len(taken)
+                kept[index] = set(above.tolist())
+                taken[index] = level
+                for box in kept[index]:
+                    owner[box] = index
             full = (rects[below], rects[above], None)
             windowed = (
                 _windowed(rects[members], g_low, g_high, t) if len(group) >= WINDOW_FROM else None
