@@ -234,7 +234,7 @@ def _cut_hole(cells: list, cuts: list, x: float, y: float, quadrant: int):
                 bottom = max(bottom, hi)
             if bottom < cy1:
                 pieces.append((sx0, sx1, bottom, cy1))
-    west, south = quadrant in (SW, NW), quadrant in (SW, SE)
+    west, south = quadrant in WEST, quadrant in SOUTH
     start = next(
         (
             k
