@@ -128,8 +128,7 @@ class Voids:
         made one; they meet only along vertical sides.
         """
         if region not in self._cells:
-            mine = self.label == region
-            slab, low, high = self.slab[mine], self.low[mine], self.high[mine]
+            slab, low, high = self._intervals(region)
             order = np.lexsort((slab, high, low))
             slab, low, high = slab[order], low[order], high[order]
             first = np.r_[
@@ -151,14 +150,18 @@ class Voids:
 
     def touches(self, region: int, rects: np.ndarray) -> bool:
         """Whether any of ``rects`` ((k, 4): x0, y0, x1, y1, closed) meets a region."""
-        mine = self.label == region
-        slab, low, high = self.slab[mine], self.low[mine], self.high[mine]
+        slab, low, high = self._intervals(region)
         # The region's intervals, open, with -inf and +inf at the ends.
         xs = np.r_[-np.inf, self.xs, np.inf]
         ys = np.r_[-np.inf, self.ys, np.inf]
         x0, x1, y0, y1 = xs[slab + 1], xs[slab + 2], ys[low + 1], ys[high + 1]
         r = rects[:, :, None]
         return bool(((r[:, 0] < x1) & (r[:, 2] > x0) & (r[:, 1] < y1) & (r[:, 3] > y0)).any())
+
+    def _intervals(self, region: int):
+        """A region's intervals: their slabs, lower and upper ranks."""
+        mine = self.label == region
+        return self.slab[mine], self.low[mine], self.high[mine]
 
     def lowest_corner(self, x: float, y: float, quadrant: int):
         """The lowest corner of the hole holding the cell at ``quadrant`` of the vertex (x, y).
