@@ -212,7 +212,7 @@ def _sweep(boxes: np.ndarray, axis: int, area: np.ndarray, progress) -> RawGraph
                             seen[other] = level
                             group.append(other)
                 # Boxes starting here may touch a kept group only.
-                for box in starting:
+                for box in starting if hit else ():
                     if seen[box] != level and any(
                         owner[other] in hit and low[other] <= t <= high[other]
                         for other in nb[ptr[box] : ptr[box + 1]]
