@@ -176,6 +176,21 @@ def test_regions_told_by_the_last_labelling_match_surface_oracle(margin, boxes, 
         _agrees_with_oracle(boxes, axis)
 
 
+@pytest.mark.parametrize("margin", [1e-3, 0.25])
+@settings(max_examples=60)
+@given(boxes=st.sampled_from([1, 8]).flatmap(lambda across: framed_boxes(across=across)), axis=AXIS)
+def test_regions_told_in_a_wider_window_match_surface_oracle(margin, boxes, axis):
+    """As above, with the layer labelled last not asked: the region by a loop reaching
+    the window's edge is told by the rectangles in a wider window, or labelled."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
+        patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
+        patch.setattr(crossing, "escapes", lambda *args: False)
+        patch.setattr(crossing.Layer, "told_region", lambda *args: (False, None))
+        patch.setattr(crossing, "WINDOW_VOIDS_FROM", 0)
+        _agrees_with_oracle(boxes, axis)
+
+
 def _agrees_with_peers(boxes, axis):
     ours = reeb_scad.reeb_graph(boxes, axis, domain="surface")
     mesh = mesh_boxes(boxes).mesh

@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 
 from reeb_scad.connectivity import label_components
 from reeb_scad.sweep.fans import NE, NW, SE, SW
-from reeb_scad.sweep.voids import Voids, carried_region
+from reeb_scad.sweep.voids import Voids, WindowVoids, carried_region
 
 
 def _grid_holes(rects):
@@ -108,6 +108,47 @@ def test_a_region_carried_from_another_layer_is_the_region_there(case):
             assert corner == expected[i, j], (i, j, quadrant)
         else:  # nothing changed near a region of the first layer: it is told
             assert lost or gained, (i, j, quadrant)
+
+
+@settings(max_examples=150, deadline=None)
+@given(layers(), st.sampled_from([0.3, 0.7, 1.5, 3.0]))
+def test_a_region_told_in_a_window_is_the_region_of_the_whole_layer(rects, reach):
+    xs, ys, expected = _grid_holes(rects)
+    windows: dict = {}  # one window around each point asked
+    outside = 0
+    for i, j, x, y, quadrant in _cells_and_vertices(xs, ys):
+        if expected[i, j] is False:
+            continue  # only empty cells are asked
+        if (x, y) not in windows:
+            windows[x, y] = WindowVoids(rects, [x - reach, y - reach], [x + reach, y + reach])
+        told, corner = windows[x, y].region(x, y, quadrant)
+        if told:
+            assert corner == expected[i, j], (i, j, quadrant)
+            outside += corner is None
+    # Cells of the ring outside every rectangle let a straight line out.
+    assert outside
+
+
+def test_regions_meeting_only_outside_the_window_are_apart():
+    # A hole closed at (2, 2) by two rectangles meeting corner to corner; the
+    # window around that corner sees the hole and the outside, both at its edge.
+    rects = np.array(
+        [[[0, 0], [2, 1]], [[0, 0], [1, 2]], [[2, 0], [3, 2]], [[0, 2], [2, 3]]], float
+    )
+    window = WindowVoids(rects, [1.7, 1.7], [2.3, 2.3])
+    assert window.region(2.0, 2.0, SW) == (False, None)  # walled in beyond the window
+    assert window.region(2.0, 2.0, NE) == (True, None)  # a line runs out north-east
+    assert WindowVoids(rects, [0.5, 0.5], [2.5, 2.5]).region(2.0, 2.0, SW) == (True, (1.0, 1.0))
+
+
+def test_a_region_at_the_window_edge_with_no_way_out_is_not_told():
+    ring = [[[0, 0], [5, 1]], [[0, 3], [5, 4]], [[0, 1], [1, 3]], [[4, 1], [5, 3]]]
+    window = WindowVoids(np.array(ring, float), [1.5, 1.5], [2.5, 2.5])
+    assert window.region(2.0, 2.0, NE) == (False, None)  # the hole is wider than the window
+    assert WindowVoids(np.array(ring, float), [0.5, 0.5], [4.5, 3.5]).region(2.0, 2.0, NE) == (
+        True,
+        (1.0, 1.0),
+    )
 
 
 def test_a_hole_cut_in_two_keeps_the_part_holding_the_cell():

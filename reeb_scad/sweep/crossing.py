@@ -13,9 +13,12 @@ V's.  A loop through a vertex where two covered cells meet only at a corner
 borders an empty cell there that lies in V; where there is none, the loop
 has no such vertex.
 
-Labelling a layer's empty regions costs milliseconds.  A cell's region is
-first tried along a straight line out, then told by the layer labelled last
-where the boxes gained and lost since allow (:class:`LastVoids`).
+Labelling a layer's empty regions costs milliseconds, more as the layer
+grows.  A cell's region is first tried along a straight line out, then told
+by the layer labelled last where the boxes gained and lost since allow
+(:class:`LastVoids`), then by the rectangles in a window around the event's
+(:class:`~reeb_scad.sweep.voids.WindowVoids`), whose cost does not grow with
+the layer; only what none of these tell is labelled.
 """
 
 from __future__ import annotations
@@ -25,7 +28,10 @@ import numpy as np
 from reeb_scad.connectivity import UnionFind
 from reeb_scad.sweep.fans import NE, NW, SE, SW
 from reeb_scad.sweep.levels import Level
-from reeb_scad.sweep.voids import Voids, carried_region
+from reeb_scad.sweep.voids import Voids, WindowVoids, carried_region
+
+WIDER_WINDOW = 1.0  # regions are told in the event's window widened by this many sizes a side
+WINDOW_VOIDS_FROM = 300  # rectangles in a layer: smaller layers are cheaper to label whole
 
 NE_MASK = 4  # an outer loop's lowest corner bounds the north-east cell only
 HOLE_MASK = 0b1011  # a hole's lowest corner bounds the three cells but the north-east one
@@ -102,6 +108,7 @@ class Layer:
         self._lowest: list | None = None
         self._voids: Voids | None = None
         self._pinched: dict | None = None
+        self._window: tuple | None = None  # (window, WindowVoids) last asked
 
     @property
     def pieces(self) -> int:
@@ -131,6 +138,20 @@ class Layer:
         if self._voids is not None or self.last is None:
             return False, None
         return self.last.region(self.boxes, x, y, quadrant, self._changes)
+
+    def window_region(self, x: float, y: float, quadrant: int, window) -> tuple[bool, tuple | None]:
+        """``(True, lowest corner)`` of the region holding an empty cell if the
+        rectangles in ``window`` widened tell it (:class:`~reeb_scad.sweep.voids.WindowVoids`);
+        else ``(False, None)``.  Only big layers are tried: labelling a small
+        one whole costs about as much as a window."""
+        if self._voids is not None or len(self.rects) < WINDOW_VOIDS_FROM:
+            return False, None
+        lo, hi = window
+        key = (*lo.tolist(), *hi.tolist())
+        if self._window is None or self._window[0] != key:
+            margin = WIDER_WINDOW * float((hi - lo).max())
+            self._window = (key, WindowVoids(self.rects, lo - margin, hi + margin))
+        return self._window[1].region(x, y, quadrant)
 
     @property
     def pinched(self) -> dict:
@@ -249,6 +270,8 @@ def name_crossing(level: Level, layers: tuple[Layer, Layer], window) -> Level | 
                 told = True  # the cell is in the unbounded region: an outer loop
             else:
                 told, hole = layer.told_region(x, y, quadrant)
+                if not told:
+                    told, hole = layer.window_region(x, y, quadrant, window)
         if not told:
             voids = layer.voids
             region = voids.region(x, y, quadrant)

@@ -48,6 +48,7 @@ from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.crossing import NE_MASK, LastVoids, Layer, corner_ties, name_crossing
 from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
 from reeb_scad.sweep.solid import add_lone_boxes, by_level
+from reeb_scad.sweep.voids import edges_off_coordinates
 
 PROGRESS_EVERY = 200  # heights between calls of a progress callback (each costs far more here)
 
@@ -270,13 +271,7 @@ def _windowed(rects: np.ndarray, low: np.ndarray, high: np.ndarray, t: float):
     changing = rects[(low == t) | (high == t)]
     lo, hi = changing[:, 0].min(axis=0), changing[:, 1].max(axis=0)
     margin = WINDOW_MARGIN * float((hi - lo).max())
-    lo, hi = lo - margin, hi + margin
-    for a in (0, 1):
-        coords = rects[:, :, a]
-        while (coords == lo[a]).any():
-            lo[a] = np.nextafter(lo[a], -np.inf)
-        while (coords == hi[a]).any():
-            hi[a] = np.nextafter(hi[a], np.inf)
+    lo, hi = edges_off_coordinates(rects, lo - margin, hi + margin)
     return _clipped(rects, low, high, t, lo, hi)
 
 

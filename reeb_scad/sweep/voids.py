@@ -8,6 +8,9 @@ connected (a point where two rectangles meet corner to corner is covered, so
 the empty cells on either side of it are apart).  A hole's lowest corner (x,
 then y) is the lower end of its lowest interval in its leftmost slab.  The
 work is in the rectangles' spans over the slabs, not in the cells of a grid.
+
+:class:`WindowVoids` labels only the rectangles in a window, and tells what
+that shows of the whole layer's regions.
 """
 
 from __future__ import annotations
@@ -263,3 +266,83 @@ def _cut_hole(cells: list, cuts: list, x: float, y: float, quadrant: int):
                 seen.add(m)
                 frontier.append(m)
     return min((pieces[k][0], pieces[k][2]) for k in seen)
+
+
+def edges_off_coordinates(rects: np.ndarray, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+    """The window ``(lo, hi)`` widened by the least amount that puts its edge on no
+    coordinate of ``rects``: then no side of a rectangle runs along it."""
+    lo, hi = np.array(lo, np.float64), np.array(hi, np.float64)
+    for a in (0, 1):
+        coords = rects[:, :, a]
+        while (coords == lo[a]).any():
+            lo[a] = np.nextafter(lo[a], -np.inf)
+        while (coords == hi[a]).any():
+            hi[a] = np.nextafter(hi[a], np.inf)
+    return lo, hi
+
+
+class WindowVoids:
+    """What the rectangles in a window tell of the empty regions of a whole layer.
+
+    The empty regions are labelled in the window ``(lo, hi)`` only, its edge
+    moved off every coordinate, with a frame just outside it so that regions
+    meeting only out there stay apart.  A region that stays away from the edge
+    is a hole of the whole layer.  One that reaches the edge is in the
+    unbounded region if from some stretch where it meets the edge a straight
+    line runs out to infinity past every rectangle (the rectangles outside
+    the window too).  Anything else is not told.
+    """
+
+    def __init__(self, rects: np.ndarray, lo, hi) -> None:
+        lo, hi = edges_off_coordinates(rects, lo, hi)
+        self.rects, self.lo, self.hi = rects, lo, hi
+        near = (
+            (rects[:, 0, 0] < hi[0])
+            & (rects[:, 1, 0] > lo[0])
+            & (rects[:, 0, 1] < hi[1])
+            & (rects[:, 1, 1] > lo[1])
+        )
+        clipped = np.stack([np.maximum(rects[near, 0], lo), np.minimum(rects[near, 1], hi)], 1)
+        (x0, y0), (x1, y1) = lo, hi
+        d = 1.0 + float(np.abs([*lo, *hi]).max())  # a width no rounding loses
+        frame = np.array(
+            [
+                [[x0 - d, y0 - d], [x1 + d, y0]],
+                [[x0 - d, y1], [x1 + d, y1 + d]],
+                [[x0 - d, y0 - d], [x0, y1 + d]],
+                [[x1, y0 - d], [x1 + d, y1 + d]],
+            ]
+        )
+        self.voids = Voids(np.concatenate([clipped, frame]))
+        self._told: dict[int, tuple[bool, tuple[float, float] | None]] = {}
+
+    def region(self, x: float, y: float, quadrant: int) -> tuple[bool, tuple[float, float] | None]:
+        """``(True, lowest corner)`` of the region holding the empty cell at ``quadrant``
+        of (x, y), inside the window (the corner ``None`` for the unbounded
+        region), or ``(False, None)`` when the window does not tell it."""
+        region = self.voids.region(x, y, quadrant)
+        if region is None or self.voids.unbounded[region]:
+            return False, None  # covered, or outside the window
+        if region not in self._told:
+            self._told[region] = self._tell(region)
+        return self._told[region]
+
+    def _tell(self, region: int) -> tuple[bool, tuple[float, float] | None]:
+        lo, hi, voids = self.lo, self.hi, self.voids
+        slab, low, high = voids._intervals(region)
+        x0, x1 = voids.xs[slab], voids.xs[slab + 1]
+        y0, y1 = voids.ys[low], voids.ys[high]
+        at_edge = (x0 == lo[0]) | (x1 == hi[0]) | (y0 == lo[1]) | (y1 == hi[1])
+        if not at_edge.any():
+            return True, voids.hole_corner(region)
+        # From the middle of each stretch of the edge, a line straight out.
+        x0, x1, y0, y1 = x0[at_edge], x1[at_edge], y0[at_edge], y1[at_edge]
+        mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+        (rx0, ry0), (rx1, ry1) = self.rects[:, 0].T[:, :, None], self.rects[:, 1].T[:, :, None]
+        rows = (ry0 <= my) & (my <= ry1)
+        columns = (rx0 <= mx) & (mx <= rx1)
+        west = (x0 == lo[0]) & ~(rows & (rx0 < lo[0])).any(axis=0)
+        east = (x1 == hi[0]) & ~(rows & (rx1 > hi[0])).any(axis=0)
+        south = (y0 == lo[1]) & ~(columns & (ry0 < lo[1])).any(axis=0)
+        north = (y1 == hi[1]) & ~(columns & (ry1 > hi[1])).any(axis=0)
+        return (True, None) if (west | east | south | north).any() else (False, None)
