@@ -48,7 +48,7 @@ from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.crossing import NE_MASK, LastVoids, Layer, corner_ties, name_crossing
 from reeb_scad.sweep.levels import ATLAS_CELLS, Level, level_structures
 from reeb_scad.sweep.solid import add_lone_boxes, by_level
-from reeb_scad.sweep.voids import edges_off_coordinates
+from reeb_scad.sweep.voids import clipped_to_window, edges_off_coordinates
 
 PROGRESS_EVERY = 200  # heights between calls of a progress callback (each costs far more here)
 
@@ -277,9 +277,8 @@ def _windowed(rects: np.ndarray, low: np.ndarray, high: np.ndarray, t: float):
 
 def _clipped(rects, low, high, t, lo, hi):
     """A group's rectangles clipped to the window ``(lo, hi)``; None if it holds them all."""
-    inside = ((rects[:, 0] < hi) & (rects[:, 1] > lo)).all(axis=1)
+    inside, clipped = clipped_to_window(rects, lo, hi)
     if inside.all() and (rects[:, 0] >= lo).all() and (rects[:, 1] <= hi).all():
         return None
-    clipped = np.stack([np.maximum(rects[:, 0], lo), np.minimum(rects[:, 1], hi)], axis=1)
     below, above = inside & (low < t), inside & (high > t)
     return clipped[below], clipped[above], (lo, hi)

@@ -281,6 +281,14 @@ def edges_off_coordinates(rects: np.ndarray, lo, hi) -> tuple[np.ndarray, np.nda
     return lo, hi
 
 
+def clipped_to_window(rects: np.ndarray, lo, hi) -> tuple[np.ndarray, np.ndarray]:
+    """Which of ``rects`` share area with the window ``(lo, hi)``, and all of them
+    clipped to it."""
+    inside = ((rects[:, 0] < hi) & (rects[:, 1] > lo)).all(axis=1)
+    clipped = np.stack([np.maximum(rects[:, 0], lo), np.minimum(rects[:, 1], hi)], axis=1)
+    return inside, clipped
+
+
 class WindowVoids:
     """What the rectangles in a window tell of the empty regions of a whole layer.
 
@@ -296,13 +304,7 @@ class WindowVoids:
     def __init__(self, rects: np.ndarray, lo, hi) -> None:
         lo, hi = edges_off_coordinates(rects, lo, hi)
         self.rects, self.lo, self.hi = rects, lo, hi
-        near = (
-            (rects[:, 0, 0] < hi[0])
-            & (rects[:, 1, 0] > lo[0])
-            & (rects[:, 0, 1] < hi[1])
-            & (rects[:, 1, 1] > lo[1])
-        )
-        clipped = np.stack([np.maximum(rects[near, 0], lo), np.minimum(rects[near, 1], hi)], 1)
+        near, clipped = clipped_to_window(rects, lo, hi)
         (x0, y0), (x1, y1) = lo, hi
         d = 1.0 + float(np.abs([*lo, *hi]).max())  # a width no rounding loses
         frame = np.array(
@@ -313,7 +315,7 @@ class WindowVoids:
                 [[x1, y0 - d], [x1 + d, y1 + d]],
             ]
         )
-        self.voids = Voids(np.concatenate([clipped, frame]))
+        self.voids = Voids(np.concatenate([clipped[near], frame]))
         self._told: dict[int, tuple[bool, tuple[float, float] | None]] = {}
 
     def region(self, x: float, y: float, quadrant: int) -> tuple[bool, tuple[float, float] | None]:
