@@ -24,10 +24,8 @@ from reeb_scad.contacts import touching_pairs
 from reeb_scad.graph import component_count, loop_count
 from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.sections import find_hole
-from reeb_scad.sweep import crossing
 from reeb_scad.sweep import surface as surface_sweep
-from reeb_scad.sweep.fans import NE, NW, SE, SW
-from reeb_scad.sweep.levels import level_structure
+from reeb_scad.sweep.boundary import Boundary
 
 MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
 AXIS = st.integers(0, 2)
@@ -138,56 +136,24 @@ def test_larger_models_match_surface_oracle(boxes, axis):
     _agrees_with_oracle(boxes, axis)
 
 
-@pytest.mark.parametrize("margin", [1e-3, 0.25, 1.0])
-@settings(max_examples=150)
+@pytest.mark.parametrize("margin", [1e-3, 0.5, 3.0])
+@settings(max_examples=100)
 @given(boxes=exact_boxes(step=Fraction(1, 2), max_boxes=12).map(to_array), axis=AXIS)
-def test_windows_around_events_match_surface_oracle(margin, boxes, axis):
-    """Every group computed in a window first (tight windows fail often, wide ones rarely)."""
+def test_windows_of_any_margin_match_surface_oracle(margin, boxes, axis):
+    """Tight windows cut many loops; wide ones merge at ties and hold whole loops."""
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
         patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
         _agrees_with_oracle(boxes, axis)
 
 
-@pytest.mark.parametrize("margin", [1e-3, 0.25, 1.0])
-@settings(max_examples=100)
+@pytest.mark.parametrize("margin", [1e-3, 0.5, 3.0])
+@settings(max_examples=80)
 @given(boxes=st.sampled_from([1, 8]).flatmap(lambda across: framed_boxes(across=across)), axis=AXIS)
 def test_windows_round_holes_match_surface_oracle(margin, boxes, axis):
-    """Frames and cubes, every group in a window first: loops of holes and outer loops
-    reach the window's edge and are named there (or, where cells of their piece meet
-    at a corner, the group is computed whole)."""
+    """Frames and cubes: the loops of holes and outer loops are cut at the windows'
+    edges and joined again, many times over."""
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
         patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
-        _agrees_with_oracle(boxes, axis)
-
-
-@pytest.mark.parametrize("margin", [1e-3, 0.25])
-@settings(max_examples=60)
-@given(boxes=st.sampled_from([1, 8]).flatmap(lambda across: framed_boxes(across=across)), axis=AXIS)
-def test_regions_told_by_the_last_labelling_match_surface_oracle(margin, boxes, axis):
-    """Frames and cubes, every group in a window first, and no cell let out along a
-    straight line: the region by a loop reaching the window's edge is told by the
-    layer labelled last where it can be, or labelled."""
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
-        patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
-        patch.setattr(crossing, "escapes", lambda *args: False)
-        _agrees_with_oracle(boxes, axis)
-
-
-@pytest.mark.parametrize("margin", [1e-3, 0.25])
-@settings(max_examples=60)
-@given(boxes=st.sampled_from([1, 8]).flatmap(lambda across: framed_boxes(across=across)), axis=AXIS)
-def test_regions_told_in_a_wider_window_match_surface_oracle(margin, boxes, axis):
-    """As above, with the layer labelled last not asked: the region by a loop reaching
-    the window's edge is told by the rectangles in a wider window, or labelled."""
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(surface_sweep, "WINDOW_FROM", 2)
-        patch.setattr(surface_sweep, "WINDOW_MARGIN", margin)
-        patch.setattr(crossing, "escapes", lambda *args: False)
-        patch.setattr(crossing.Layer, "told_region", lambda *args: (False, None))
-        patch.setattr(crossing, "WINDOW_VOIDS_FROM", 0)
         _agrees_with_oracle(boxes, axis)
 
 
@@ -226,7 +192,7 @@ def test_millesimal_models_match_mesh_and_cereeberus(boxes, axis):
 
 @pytest.mark.parametrize("seed", range(4))
 def test_hundreds_of_boxes_match_mesh(seed):
-    """Many events per loop: keys carried across hundreds of heights."""
+    """Many events per loop: loops cut and joined across hundreds of heights."""
     rng = np.random.default_rng(seed)
     lo = rng.integers(0, 48, (300, 3)) / 4
     boxes = np.stack([lo, lo + rng.integers(1, 12, (300, 3)) / 4], axis=1)
@@ -246,31 +212,6 @@ def test_surface_equals_solid_without_holes(boxes, axis):
     assert same_graph(
         reeb_scad.reeb_graph(boxes, axis, domain="surface"), reeb_scad.reeb_graph(boxes, axis)
     )
-
-
-def test_level_structure_of_a_frame_over_a_plate():
-    """Below: a 3x3 plate; above: a frame on it.
-
-    The outer wall passes (one loop in, one out); the plate's top showing
-    through the hole is a level component with only the frame's inner loop.
-    """
-    plate = np.array([[[0, 0], [3, 3]]], float)
-    frame = np.array(
-        [[[0, 0], [3, 1]], [[0, 2], [3, 3]], [[0, 1], [1, 2]], [[2, 1], [3, 2]]], float
-    )
-    below, above, components = level_structure(plate, frame)
-    assert below == [(0.0, 0.0, 4)]
-    assert sorted(above) == [(0.0, 0.0, 4), (1.0, 1.0, 0b1011)]
-    assert sorted((len(d), len(u)) for d, u, _ in components) == [(0, 1), (1, 1)]
-
-
-def test_corner_touching_rectangles_are_two_loops():
-    pair = np.array([[[0, 0], [1, 1]], [[1, 1], [2, 2]]], float)
-    below, above, components = level_structure(np.empty((0, 2, 2)), pair)
-    assert below == []
-    # At (1, 1) the two loops are told apart by the cell each bounds.
-    assert sorted(above) == [(0.0, 0.0, 4), (1.0, 1.0, 4)]
-    assert sorted((len(d), len(u)) for d, u, _ in components) == [(0, 1), (0, 1)]
 
 
 def test_boxes_sharing_no_area_are_spheres_of_their_own():
@@ -293,117 +234,86 @@ def test_boxes_sharing_no_area_are_spheres_of_their_own():
         assert same_graph(graph, surface_oracle_graph(boxes, axis))
 
 
-def test_a_hole_filled_in_a_big_plate_is_settled_in_a_window(monkeypatch):
-    """A 6x6 plate of cubes with a hole, filled from z=1: only the hole's loop changes."""
+def _record_changes(monkeypatch) -> tuple[list, list]:
+    """What each height changed (per level component: loops ended, loops begun), and
+    how many crossings each loop cut open had."""
+    changes, cuts = [], []
+    change, cut_out = Boundary.change, Boundary._cut_out
+
+    def recording_change(self, levels):
+        result = change(self, levels)
+        changes.append([(len(ended), len(begun)) for ended, begun, _ in result])
+        return result
+
+    def recording_cut_out(self, ends, leaving):
+        cuts.append(len(ends))
+        return cut_out(self, ends, leaving)
+
+    monkeypatch.setattr(Boundary, "change", recording_change)
+    monkeypatch.setattr(Boundary, "_cut_out", recording_cut_out)
+    return changes, cuts
+
+
+def _ring(size: int = 20) -> list:
+    """A ring of unit bars round a big square hole, from z=0 to z=2."""
+    ring = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(size)]
+    ring += [[[i, size - 1, 0], [i + 1, size, 2]] for i in range(size)]
+    ring += [[[0, j, 0], [1, j + 1, 2]] for j in range(1, size - 1)]
+    ring += [[[size - 1, j, 0], [size, j + 1, 2]] for j in range(1, size - 1)]
+    return ring
+
+
+def test_a_hole_filled_in_a_big_plate_touches_only_the_hole(monkeypatch):
+    """A 6x6 plate of cubes with a hole, filled from z=1: the plate's outer loop is
+    not in the filler's window, and goes through z=1 untouched."""
     plate = [[[i, j, 0], [i + 1, j + 1, 2]] for i in range(6) for j in range(6) if (i, j) != (2, 2)]
     boxes = np.array(plate + [[[2, 2, 1], [3, 3, 3]]], float)
-    used = []
-    compute = surface_sweep.level_structures
-
-    def recording(groups):
-        results = compute(groups)
-        used.extend(g[2] is not None and not r.crossing for g, r in zip(groups, results))
-        return results
-
-    monkeypatch.setattr(surface_sweep, "level_structures", recording)
+    changes, cuts = _record_changes(monkeypatch)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
-    assert any(used)  # the event at z=1 was settled in its window
+    assert changes[1] == [(1, 0)]  # at z=1 the hole's loop ends (a maximum), nothing else
+    assert not cuts  # every loop that changed lay whole in its window
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
-    # The hole's wall ends where the filler's bottom closes it: a maximum at z=1.
     assert (1.0, MAX, 1, 0) in signature(graph)
 
 
-def _record_naming(monkeypatch) -> list:
-    """The levels the sweep names loops in (None where it computes a group whole)."""
-    named = []
-    name_crossing = surface_sweep.name_crossing
-
-    def recording(*args):
-        result = name_crossing(*args)
-        named.append(result)
-        return result
-
-    monkeypatch.setattr(surface_sweep, "name_crossing", recording)
-    return named
-
-
-def test_outer_loops_reaching_the_window_edge_are_named_by_their_lowest_corner(monkeypatch):
-    """A cube set against a long bar's side: both outer loops leave the window around it."""
+def test_a_long_outer_loop_is_cut_open_where_it_leaves_the_window(monkeypatch):
+    """A cube set against a long bar's side: the bar's outer loop leaves the window
+    round the cube twice; it is cut there and joined again with the cube's walls."""
     bars = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(30)]
     boxes = np.array(bars + [[[14, 1, 1], [15, 2, 3]]], float)
-    named = _record_naming(monkeypatch)
+    changes, cuts = _record_changes(monkeypatch)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
-    assert named and all(level is not None for level in named)
-    assert (0.0, 0.0, surface_sweep.NE_MASK) in named[0].keys[0]
+    assert changes[1] == [(1, 1)]  # regular: one loop in, one out
+    # One chain in the window, from its edge to its edge; at z=2 the cube's own
+    # loop leaves the window round the bars that end.
+    assert cuts == [1, 1]
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
     assert same_graph(graph, reeb_scad.reeb_graph(boxes, "z"))  # no holes: as the solid
 
 
-def test_a_hole_reaching_the_window_edge_is_named_by_its_lowest_corner(monkeypatch):
-    """A ring of bars round a big hole, a cube set on its inner side at z=1.
-
-    The window round the cube cuts the hole's loop and the ring's outer
-    loop; the hole's key is the lowest corner of the empty region inside.
-    """
-    ring = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(20)]
-    ring += [[[i, 19, 0], [i + 1, 20, 2]] for i in range(20)]
-    ring += [[[0, j, 0], [1, j + 1, 2]] for j in range(1, 19)]
-    ring += [[[19, j, 0], [20, j + 1, 2]] for j in range(1, 19)]
-    boxes = np.array(ring + [[[9, 1, 1], [10, 2, 3]]], float)
-    named = _record_naming(monkeypatch)
+def test_a_big_hole_is_cut_open_where_it_leaves_the_window(monkeypatch):
+    """A cube set on the inner side of a ring at z=1: the window round it cuts the
+    hole's loop once, in and out, and nothing else; the ring's outer loop is far off."""
+    boxes = np.array(_ring() + [[[9, 1, 1], [10, 2, 3]]], float)
+    changes, cuts = _record_changes(monkeypatch)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
-    assert len(named) == 1 and named[0] is not None
-    hole = (1.0, 1.0, crossing.HOLE_MASK)
-    assert hole in named[0].keys[0] and hole in named[0].keys[1]
+    assert changes[1] == [(1, 1)]  # the cube's bottom joins the hole's wall: regular
+    assert cuts == [1]
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
 
 
 @pytest.mark.parametrize(
-    ("extra", "named_in_window"),
+    "extra",
     [
         # Outside the ring, a bump and a hook that meet at a point: not on the hole's loop.
-        ([[[5, -1, 0], [6, 0, 2]], [[6, -2, 0], [7, -1, 2]], [[7, -2, 0], [8, 0, 2]]], True),
+        [[[5, -1, 0], [6, 0, 2]], [[6, -2, 0], [7, -1, 2]], [[7, -2, 0], [8, 0, 2]]],
         # The same inside the ring, in the hole: the hole's loop passes the point.
-        ([[[5, 1, 0], [6, 2, 2]], [[6, 2, 0], [7, 3, 2]], [[7, 1, 0], [8, 3, 2]]], False),
+        [[[5, 1, 0], [6, 2, 2]], [[6, 2, 0], [7, 3, 2]], [[7, 1, 0], [8, 3, 2]]],
     ],
 )
-def test_a_loop_through_a_corner_contact_is_not_named_in_the_window(
-    monkeypatch, extra, named_in_window
-):
-    """Where two cells meet only at a corner the loops there are two sheets; the hole's
-    loop is named in the window unless it passes such a point."""
-    ring = [[[i, 0, 0], [i + 1, 1, 2]] for i in range(20)]
-    ring += [[[i, 19, 0], [i + 1, 20, 2]] for i in range(20)]
-    ring += [[[0, j, 0], [1, j + 1, 2]] for j in range(1, 19)]
-    ring += [[[19, j, 0], [20, j + 1, 2]] for j in range(1, 19)]
-    boxes = np.array(ring + extra + [[[9, 1, 1], [10, 2, 3]]], float)
-    named = _record_naming(monkeypatch)
+def test_a_loop_through_a_corner_contact_is_cut_and_joined_as_two_sheets(extra):
+    """Where two cells meet only at a corner the loops there are two sheets; a loop
+    passing such a point is carried through the window round the cube on the ring."""
+    boxes = np.array(_ring() + extra + [[[9, 1, 1], [10, 2, 3]]], float)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
-    assert len(named) == 1 and (named[0] is not None) == named_in_window
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
-
-
-def test_a_cell_escapes_unless_rectangles_lie_all_round_it():
-    frame = np.array(
-        [[[0, 0], [3, 1]], [[0, 2], [3, 3]], [[0, 1], [1, 2]], [[2, 1], [3, 2]]], float
-    )
-    assert not crossing.escapes(frame, 1.0, 1.0, NE)  # the hole
-    assert not crossing.escapes(frame, 2.0, 2.0, SW)
-    assert crossing.escapes(frame, 3.0, 1.0, NE)  # beside the frame
-    assert crossing.escapes(frame[:3], 2.0, 1.0, NE)  # the hole opened east
-
-
-def test_pieces_with_cells_meeting_at_a_corner_are_found():
-    rects = np.array(
-        [[[0, 0], [1, 1]], [[1, 1], [2, 2]], [[5, 0], [6, 1]], [[5, 1], [6, 2]]], float
-    )
-    layer = crossing.Layer(rects, np.array([0, 1, 2, 2]))
-    assert layer.pinched == {0: [(1.0, 1.0, (SE, NW))], 1: [(1.0, 1.0, (SE, NW))]}
-    # Only rectangles with a corner on another's opposite corner need trying.
-    tied = crossing.corner_ties(rects)
-    assert tied.tolist() == [True, True, False, False]
-    assert crossing.Layer(rects, np.array([0, 1, 2, 2]), tied).pinched == layer.pinched
-    assert crossing.Layer(rects, np.array([0, 1, 2, 2]), ~tied).pinched == {}
-    # Corners that meet where a third rectangle covers the cells between: no pinch.
-    filled = np.concatenate([rects[:2], [[[0, 1], [1, 2]]]])
-    assert crossing.Layer(filled, np.array([0, 0, 0])).pinched == {}

@@ -10,9 +10,8 @@ surface is two sheets there, not one.  At a vertex, the faces joined through
 the edges at that vertex form *fans*: each fan is one point of the surface.
 
 The sweep needs this at a critical height t, on two layers of cells (just
-below and just above t) around each vertex of the plane at t, and in one
-layer around each vertical edge.  The tables below list, for every
-arrangement of inside cells, which faces share a fan.
+below and just above t) around each vertex of the plane at t.  The table
+below lists, for every arrangement of inside cells, which faces share a fan.
 """
 
 from __future__ import annotations
@@ -50,17 +49,6 @@ ABOVE_SLOT = (8, 9, 10, 11)
 
 # The cells beside each half-edge in the plane (right then left, going out).
 _BESIDE = {S: (SW, SE), E: (SE, NE), N: (NE, NW), W: (NW, SW)}
-
-
-def _layer_table() -> np.ndarray:
-    """(16, 4): for each arrangement of a layer's cells, each wall's loop label or -1."""
-    table = np.full((16, 4), -1, np.int8)
-    for code in range(16):
-        inside = tuple(bool(code >> c & 1) for c in range(4))
-        for label, (i, j) in enumerate(edge_pairs(inside)):
-            table[code, _WALL_BETWEEN[i]] = label
-            table[code, _WALL_BETWEEN[j]] = label
-    return table
 
 
 def _fan_table() -> np.ndarray:
@@ -107,23 +95,4 @@ def _fans(below: list[bool], above: list[bool]) -> list[int]:
     return [roots.setdefault(find(s), len(roots)) if present[s] else -1 for s in range(12)]
 
 
-def _corner_table() -> np.ndarray:
-    """(16, 2): at each arrangement of a layer's cells, the cells each loop label bounds.
-
-    Nonzero only at corners, where a boundary loop turns (one or three cells
-    inside, or two diagonal ones: two loops, one around each).  The loop key
-    tells loops meeting at a corner apart by these cells (a bit per quadrant).
-    """
-    table = np.zeros((16, 2), np.int64)
-    for code in range(16):
-        inside = [c for c in range(4) if code >> c & 1]
-        if len(inside) in (1, 3):
-            table[code, 0] = code
-        elif code in (0b0101, 0b1010):
-            table[code] = [1 << c for c in inside]  # labels follow edge_pairs' order
-    return table
-
-
-LAYER_TABLE = _layer_table()
 FAN_TABLE = _fan_table()
-CORNER_TABLE = _corner_table()

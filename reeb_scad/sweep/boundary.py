@@ -1,0 +1,289 @@
+"""The boundary loops of the swept cross-section, kept from one height to the next.
+
+Each loop is a cyclic sequence of oriented segments (covered side on the
+left) in a :mod:`~reeb_scad.sweep.sequences` tree, whose root carries the
+loop's number; every segment is also filed by the line it lies on, so the
+segment through a point is found by bisection.
+
+At a height the cross-section changes only inside windows
+(:mod:`reeb_scad.sweep.window`).  A loop with a chain below t in a level
+component that has a face is *touched*: it is cut where it crosses the
+windows' edges, its parts inside are dropped, and the parts outside (which
+do not change) are joined again with the chains above t, in the order the
+crossings give.  Every chain above t that reaches a cut crossing, and every
+closed one with a face, is in a new loop; no other loop is looked at.  So a
+height costs the size of its windows, and a logarithm per crossing, however
+long the loops are.
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left, bisect_right
+
+from reeb_scad.connectivity import UnionFind
+from reeb_scad.sweep.sequences import (
+    Node,
+    build,
+    cut,
+    insert_after,
+    items,
+    join,
+    position,
+    root_of,
+)
+from reeb_scad.sweep.window import Chain, WindowLevel
+
+Point = tuple[float, float]
+
+
+def _line(x0: float, y0: float, x1: float, y1: float) -> tuple[tuple[int, float], float, float]:
+    """The line a segment lies on, and its extent along it (low, high)."""
+    if y0 == y1:
+        return (0, y0), min(x0, x1), max(x0, x1)
+    return (1, x0), min(y0, y1), max(y0, y1)
+
+
+class Boundary:
+    """The loops of the cross-section between two heights of the sweep."""
+
+    def __init__(self) -> None:
+        self.lines: dict[tuple[int, float], tuple[list[float], list[Node]]] = {}
+        self.loops = 0  # loop numbers handed out
+
+    # The segments filed by line: their low ends sorted, and their nodes.
+    def _file(self, node: Node) -> None:
+        x0, y0, x1, y1 = node.item
+        if y0 == y1:
+            key, low = (0, y0), (x0 if x0 < x1 else x1)
+        else:
+            key, low = (1, x0), (y0 if y0 < y1 else y1)
+        node.filed = (key, low)
+        starts, nodes = self.lines.setdefault(key, ([], []))
+        at = bisect_right(starts, low)
+        starts.insert(at, low)
+        nodes.insert(at, node)
+
+    def _unfile(self, node: Node) -> None:
+        key, low = node.filed
+        starts, nodes = self.lines[key]
+        at = bisect_left(starts, low)
+        while nodes[at] is not node:
+            at += 1
+        del starts[at], nodes[at]
+        if not starts:
+            del self.lines[key]
+
+    def _along(self, a: Point, b: Point) -> Node:
+        """The segment holding the stretch of the boundary from ``a`` towards ``b``."""
+        key, _, _ = _line(*a, *b)
+        coordinate = a[0] if key[0] == 0 else a[1]
+        forward = (b[0] if key[0] == 0 else b[1]) > coordinate
+        starts, nodes = self.lines[key]
+        at = (bisect_right if forward else bisect_left)(starts, coordinate) - 1
+        node = nodes[at]
+        _, low, high = _line(*node.item)
+        if not (low <= coordinate < high if forward else low < coordinate <= high):
+            raise AssertionError(f"no boundary segment from {a} towards {b}")
+        return node
+
+    def _split(self, node: Node, p: Point) -> tuple[Node, Node]:
+        """The segments ending and starting at ``p``, cutting ``node`` there if needed."""
+        x0, y0, x1, y1 = node.item
+        if (x1, y1) == p:
+            return node, _next(node)
+        if (x0, y0) == p:
+            return _previous(node), node
+        self._unfile(node)
+        node.item = (x0, y0, *p)
+        after = Node((*p, x1, y1))
+        self._file(node)
+        self._file(after)
+        insert_after(node, after)
+        return node, after
+
+    def _crossing(self, p: Point, inward: Point) -> tuple[Node, Node]:
+        """The segments ending and starting at the crossing ``p`` of a window's edge,
+        whose chain runs from ``p`` towards ``inward`` (or arrives from it)."""
+        return self._split(self._along(p, inward), p)
+
+    def loop_of(self, chain: Chain) -> int:
+        """The number of the loop a chain below t lies on."""
+        return root_of(self._along(chain.points[0], chain.points[1])).loop
+
+    def _new_loop(self, parts: list[Node]) -> int:
+        """A new loop of the sequences ``parts`` one after another; its number."""
+        root = None
+        for part in parts:
+            root = join(root, part)
+        root.loop = self.loops
+        self.loops += 1
+        return root.loop
+
+    def _chain_tree(self, chain: Chain) -> Node:
+        """A chain's segments as a sequence, filed by line."""
+        pts = chain.points
+        nodes = [Node((*pts[k], *pts[k + 1])) for k in range(len(pts) - 1)]
+        for node in nodes:
+            self._file(node)
+        return build(nodes)
+
+    def _drop(self, root: Node | None) -> None:
+        """Unfile the segments of a sequence no longer on the boundary."""
+        for node in items(root):
+            self._unfile(node)
+
+    def add_rectangle(self, x0: float, y0: float, x1: float, y1: float) -> int:
+        """A new loop round a rectangle that touches nothing; its number."""
+        corners = [(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)]
+        return self._new_loop([self._chain_tree(Chain(1, corners, None, None, -1))])
+
+    def remove_rectangle(self, x0: float, y0: float, x1: float, y1: float) -> int:
+        """Drop the loop round a rectangle that touches nothing; its number."""
+        root = root_of(self._along((x0, y0), (x1, y0)))
+        self._drop(root)
+        return root.loop
+
+    def change(self, levels: list[WindowLevel]) -> list[tuple[list[int], list[int], Point]]:
+        """Apply the change at one height, seen in ``levels`` (disjoint windows whose
+        level components are numbered apart).
+
+        Returns, per level component that changes, the loops that end there
+        (numbers from before), the loops that begin there, and a point of it.
+        """
+        below: list[Chain] = []
+        above: list[Chain] = []
+        faced: set[int] = set()
+        points: dict[int, Point] = {}
+        for level in levels:
+            for chain in level.chains:
+                (above if chain.side else below).append(chain)
+            faced.update(level.faced)
+            points.update(level.points)
+
+        chains_of: dict[int, list[Chain]] = {}
+        touched: set[int] = set()
+        for chain in below:
+            loop = self.loop_of(chain)
+            chains_of.setdefault(loop, []).append(chain)
+            if chain.component in faced:
+                touched.add(loop)
+
+        joined = UnionFind()
+        leaving: dict[Point, tuple[Node, Point]] = {}  # crossing -> part outside, next crossing
+        for loop in touched:
+            chains = chains_of[loop]
+            first = chains[0]
+            for chain in chains[1:]:
+                joined.parent[joined.find(chain.component)] = joined.find(first.component)
+            if first.start is None:  # a closed loop inside a window
+                if len(chains) != 1:
+                    raise AssertionError("a closed chain is not the whole loop")
+                self._drop(root_of(self._along(first.points[0], first.points[1])))
+                continue
+            ends = []
+            for chain in chains:
+                _, entering = self._crossing(chain.start, chain.points[1])
+                ends.append([chain, entering, None])
+            for end in ends:
+                chain = end[0]
+                end[2], _ = self._crossing(chain.end, chain.points[-2])
+            self._cut_out(ends, leaving)
+
+        # The chains above t that begin where a touched loop was cut, and the
+        # closed ones with a face, make the new loops.
+        cut_at = {back_in for _, back_in in leaving.values()}
+        starting: dict[Point, Chain] = {}
+        new_loops: list[tuple[int, list[Chain]]] = []
+        for chain in above:
+            if chain.start is None:
+                if chain.component in faced:
+                    new_loops.append((self._new_loop([self._chain_tree(chain)]), [chain]))
+            elif chain.start in cut_at:
+                starting[chain.start] = chain
+            elif chain.component in faced:
+                raise AssertionError("a chain with a face above t crosses no touched loop")
+        while starting:
+            first_start, chain = starting.popitem()
+            cycle, parts = [chain], [self._chain_tree(chain)]
+            while True:
+                outside, back_in = leaving.pop(chain.end)
+                parts.append(outside)
+                if back_in == first_start:
+                    break
+                chain = starting.pop(back_in)
+                cycle.append(chain)
+                parts.append(self._chain_tree(chain))
+            new_loops.append((self._new_loop(parts), cycle))
+        if leaving:
+            raise AssertionError("a part of a loop outside the windows was left over")
+
+        # A loop joins the level components of all its chains.
+        for _, cycle in new_loops:
+            for chain in cycle[1:]:
+                joined.parent[joined.find(chain.component)] = joined.find(cycle[0].component)
+        result: dict[int, tuple[list[int], list[int], list[Point]]] = {}
+        for loop in touched:
+            first = chains_of[loop][0]
+            entry = result.setdefault(joined.find(first.component), ([], [], []))
+            entry[0].append(loop)
+            entry[2].append(first.points[0])
+        for loop, cycle in new_loops:
+            entry = result.setdefault(joined.find(cycle[0].component), ([], [], []))
+            entry[1].append(loop)
+            entry[2].append(cycle[0].points[0])
+        for comp, p in points.items():  # a face is a better point than a wall
+            entry = result.get(joined.find(comp))
+            if entry is not None:
+                entry[2][0] = p
+        return [(ended, begun, where[0]) for ended, begun, where in result.values()]
+
+    def _cut_out(self, ends: list, leaving: dict) -> None:
+        """Cut one loop's chains below t out of it, filing the parts left outside."""
+        size = root_of(ends[0][1]).size
+        marked = sorted(
+            ((position(entering), position(last), chain) for chain, entering, last in ends),
+            key=lambda mark: mark[0],
+        )
+        shift = marked[0][0]
+        root = root_of(ends[0][1])
+        head, tail = cut(root, shift)
+        rest = join(tail, head)
+        spans = [((s - shift) % size, (e - shift) % size, chain) for s, e, chain in marked]
+        at = 0
+        for k, (s, e, chain) in enumerate(spans):
+            if s != at or e < s:
+                raise AssertionError("the chains of a loop do not follow one another")
+            inside, rest = cut(rest, e - s + 1)
+            self._drop(inside)
+            following = spans[k + 1][0] if k + 1 < len(spans) else size
+            if following <= e + 1:
+                raise AssertionError("two crossings of a loop with nothing between them")
+            outside, rest = cut(rest, following - e - 1)
+            nxt = spans[(k + 1) % len(spans)][2]
+            leaving[chain.end] = (outside, nxt.start)
+            at = following
+
+
+def _next(node: Node) -> Node:
+    root = root_of(node)
+    at = (position(node) + 1) % root.size
+    return _at(root, at)
+
+
+def _previous(node: Node) -> Node:
+    root = root_of(node)
+    at = (position(node) - 1) % root.size
+    return _at(root, at)
+
+
+def _at(root: Node, k: int) -> Node:
+    node = root
+    while True:
+        before = node.left.size if node.left is not None else 0
+        if k < before:
+            node = node.left
+        elif k == before:
+            return node
+        else:
+            k -= before + 1
+            node = node.right
