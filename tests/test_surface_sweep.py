@@ -317,3 +317,44 @@ def test_a_loop_through_a_corner_contact_is_cut_and_joined_as_two_sheets(extra):
     boxes = np.array(_ring() + extra + [[[9, 1, 1], [10, 2, 3]]], float)
     graph = reeb_scad.reeb_graph(boxes, "z", domain="surface")
     assert same_graph(graph, surface_oracle_graph(boxes, 2))
+
+
+def _merged_by_hand(windows):
+    """Merge any two windows that touch until none do (the definition)."""
+    windows = [list(map(list, w)) for w in windows]
+    merged = True
+    while merged:
+        merged = False
+        for i in range(len(windows)):
+            for j in range(i + 1, len(windows)):
+                (lo1, hi1), (lo2, hi2) = windows[i], windows[j]
+                if all(lo1[a] <= hi2[a] and lo2[a] <= hi1[a] for a in (0, 1)):
+                    windows[i] = [
+                        [min(lo1[a], lo2[a]) for a in (0, 1)],
+                        [max(hi1[a], hi2[a]) for a in (0, 1)],
+                    ]
+                    del windows[j]
+                    merged = True
+                    break
+            if merged:
+                break
+    return sorted(map(str, windows))
+
+
+@settings(max_examples=200)
+@given(
+    st.lists(
+        st.tuples(st.integers(0, 12), st.integers(0, 12), st.integers(1, 4), st.integers(1, 4)),
+        min_size=1,
+        max_size=12,
+    )
+)
+def test_windows_that_touch_are_merged(spans):
+    """Touching at an edge or a corner counts, and merging goes on through the boxes
+    merged windows make."""
+    windows = [((x, y), (x + w, y + h)) for x, y, w, h in spans]
+    lo = np.array([w[0] for w in windows], float)
+    hi = np.array([w[1] for w in windows], float)
+    new_lo, new_hi = surface_sweep._merged(lo, hi)
+    ours = sorted(str([lo_.tolist(), hi_.tolist()]) for lo_, hi_ in zip(new_lo, new_hi))
+    assert ours == _merged_by_hand([[list(map(float, a)), list(map(float, b))] for a, b in windows])

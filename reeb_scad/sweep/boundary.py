@@ -7,13 +7,14 @@ segment through a point is found by bisection.
 
 At a height the cross-section changes only inside windows
 (:mod:`reeb_scad.sweep.window`).  A loop with a chain below t in a level
-component that has a face is *touched*: it is cut where it crosses the
-windows' edges, its parts inside are dropped, and the parts outside (which
-do not change) are joined again with the chains above t, in the order the
-crossings give.  Every chain above t that reaches a cut crossing, and every
-closed one with a face, is in a new loop; no other loop is looked at.  So a
-height costs the size of its windows, and a logarithm per crossing, however
-long the loops are.
+component that has a face is *touched*: it is cut where those chains cross
+the windows' edges, they are dropped, and the parts between (which do not
+change, chains without a face included) are joined again with the chains
+above t that have a face, in the order the crossings give.  Faces meet the
+same crossings below and above: a chain through a crossing is the same on
+both sides unless a face meets it.  No other loop is looked at, so a height
+costs the size of its windows and a logarithm per crossing, however long
+the loops are.
 """
 
 from __future__ import annotations
@@ -160,13 +161,13 @@ class Boundary:
             faced.update(level.faced)
             points.update(level.points)
 
+        # A chain with no face is the same below and above: it stays in its
+        # loop, as part of what lies outside the cuts.
         chains_of: dict[int, list[Chain]] = {}
-        touched: set[int] = set()
         for chain in below:
-            loop = self.loop_of(chain)
-            chains_of.setdefault(loop, []).append(chain)
             if chain.component in faced:
-                touched.add(loop)
+                chains_of.setdefault(self.loop_of(chain), []).append(chain)
+        touched = chains_of.keys()
 
         joined = UnionFind()
         leaving: dict[Point, tuple[Node, Point]] = {}  # crossing -> part outside, next crossing

@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from reeb_scad.connectivity import label_components
+from reeb_scad.connectivity import label_components, ranges
 from reeb_scad.contacts import touching_pairs
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.boundary import Boundary
@@ -130,10 +130,10 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
         buckets.add([box for box in changed if low[box] == t])
         if len(changed) == 1:
             box = changed[0]
-            if len(buckets.touching(*corners[box])) == 1:
+            lo, hi, near = window_of(corners[box], buckets)
+            if _alone(corners, box, near):
                 pending.append((t, 0, box))
             else:
-                lo, hi, near = window_of(corners[box], buckets)
                 pending.append((t, 1, -1))
                 near_boxes.extend(near)
                 near_counts.append(len(near))
@@ -178,6 +178,16 @@ def _levels(rects, low, high, near, counts, t, lo, hi):
         lo,
         hi,
     )
+
+
+def _alone(corners: list, box: int, near: list[int]) -> bool:
+    """Whether no rectangle but the box's own among ``near`` touches it."""
+    (x0, y0), (x1, y1) = corners[box]
+    for other in near:
+        (a0, b0), (a1, b1) = corners[other]
+        if other != box and a0 <= x1 and a1 >= x0 and b0 <= y1 and b1 >= y0:
+            return False
+    return True
 
 
 def window_of(rect, buckets: Buckets):
@@ -227,11 +237,17 @@ def _settled(lo: list[float], hi: list[float], buckets: Buckets):
 def _merged(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Windows that touch, directly or through others, merged into their bounding box."""
     while len(lo) > 1:
-        meet = ((lo[:, None] <= hi[None]) & (lo[None] <= hi[:, None])).all(axis=2)
-        a, b = np.nonzero(np.triu(meet, 1))
-        if not len(a):
+        # Pairs whose spans in x meet, by a sweep over the sorted low ends.
+        order = np.argsort(lo[:, 0], kind="stable")
+        lo, hi = lo[order], hi[order]
+        stop = np.searchsorted(lo[:, 0], hi[:, 0], side="right")
+        counts = np.maximum(stop - np.arange(len(lo)) - 1, 0)
+        first = np.repeat(np.arange(len(lo)), counts)
+        second = first + 1 + ranges(np.zeros_like(counts), counts)
+        meet = (lo[second, 1] <= hi[first, 1]) & (lo[first, 1] <= hi[second, 1])
+        if not meet.any():
             break
-        labels = label_components(len(lo), np.stack([a, b], axis=1))
+        labels = label_components(len(lo), np.stack([first[meet], second[meet]], axis=1))
         count = int(labels.max()) + 1
         new_lo = np.full((count, 2), np.inf)
         new_hi = np.full((count, 2), -np.inf)
