@@ -358,3 +358,39 @@ def test_windows_that_touch_are_merged(spans):
     new_lo, new_hi = surface_sweep._merged(lo, hi)
     ours = sorted(str([lo_.tolist(), hi_.tolist()]) for lo_, hi_ in zip(new_lo, new_hi))
     assert ours == _merged_by_hand([[list(map(float, a)), list(map(float, b))] for a, b in windows])
+
+
+@settings(max_examples=100)
+@given(
+    st.lists(
+        st.tuples(
+            st.integers(-20, 20),
+            st.integers(-20, 20),
+            st.sampled_from([1, 2, 3, 40]),
+            st.sampled_from([1, 2, 5, 40]),
+        ),
+        min_size=1,
+        max_size=25,
+    ),
+    st.lists(st.tuples(st.booleans(), st.integers(0, 24)), max_size=40),
+    st.lists(st.tuples(st.integers(-30, 30), st.integers(-30, 30), st.integers(0, 50)), max_size=5),
+)
+def test_buckets_find_the_rectangles_touching_a_window(spans, steps, windows):
+    """Small and huge rectangles together, filed and unfiled, against a scan of all."""
+    rects = np.array([[[x, y], [x + w, y + h]] for x, y, w, h in spans], float)
+    buckets = surface_sweep.Buckets(rects)
+    present: set[int] = set()
+    for add, k in steps:
+        box = k % len(rects)
+        if add and box not in present:
+            buckets.add([box])
+            present.add(box)
+        elif not add and box in present:
+            buckets.remove([box])
+            present.discard(box)
+        for x, y, size in windows:
+            lo, hi = [x, y], [x + size, y + size / 2]
+            expected = sorted(
+                b for b in present if (rects[b, 0] <= hi).all() and (rects[b, 1] >= lo).all()
+            )
+            assert buckets.touching(lo, hi) == expected

@@ -129,19 +129,12 @@ def _sweep(boxes: np.ndarray, axis: int, progress) -> RawGraph:
         changed = order[bounds[level] : bounds[level + 1]]
         buckets.add([box for box in changed if low[box] == t])
         if len(changed) == 1:
-            box = changed[0]
-            lo, hi, near = window_of(corners[box], buckets)
-            if _alone(corners, box, near):
-                pending.append((t, 0, box))
-            else:
-                pending.append((t, 1, -1))
-                near_boxes.extend(near)
-                near_counts.append(len(near))
-                window_t.append(t)
-                window_lo.append(lo)
-                window_hi.append(hi)
+            found = [window_of(corners[changed[0]], buckets)]
         else:
             found = windows(rects, changed, buckets)
+        if len(changed) == 1 and _alone(corners, changed[0], found[0][2]):
+            pending.append((t, 0, changed[0]))
+        else:
             pending.append((t, len(found), -1))
             for lo, hi, near in found:
                 near_boxes.extend(near)
@@ -258,16 +251,26 @@ def _merged(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 class Buckets:
-    """The rectangles present, filed in a grid of square buckets about their size."""
+    """The rectangles present, filed in grids of square buckets.
+
+    A rectangle goes to the grid whose buckets are at least as large as it
+    (the median rectangle's size times a power of two), so it lies in at most
+    two by two of them whatever its size: a base plate under small parts
+    costs no more to file than the parts.
+    """
 
     def __init__(self, rects: np.ndarray) -> None:
         self.corners = rects.tolist()
         extent = (rects[:, 1] - rects[:, 0]).max(axis=1)
-        self.size = float(np.median(extent)) if len(extent) else 1.0
-        first = np.floor(rects[:, 0] / self.size).astype(np.int64)
-        last = np.floor(rects[:, 1] / self.size).astype(np.int64)
+        base = float(np.median(extent)) if len(extent) else 1.0
+        level = np.maximum(0, np.ceil(np.log2(extent / base))).astype(np.int64)
+        size = base * np.exp2(level)
+        first = np.floor(rects[:, 0] / size[:, None]).astype(np.int64)
+        last = np.floor(rects[:, 1] / size[:, None]).astype(np.int64)
+        self.level = level.tolist()
         self.spans = np.concatenate([first, last], axis=1).tolist()
-        self.files: dict[tuple[int, int], set[int]] = {}
+        self.sizes = {k: base * 2.0**k for k in set(self.level)}
+        self.files: dict[int, dict[tuple[int, int], set[int]]] = {}
 
     @staticmethod
     def _cells(i0: int, j0: int, i1: int, j1: int):
@@ -275,24 +278,34 @@ class Buckets:
 
     def add(self, boxes: list[int]) -> None:
         for box in boxes:
+            files = self.files.setdefault(self.level[box], {})
             for cell in self._cells(*self.spans[box]):
-                self.files.setdefault(cell, set()).add(box)
+                files.setdefault(cell, set()).add(box)
 
     def remove(self, boxes: list[int]) -> None:
         for box in boxes:
+            files = self.files[self.level[box]]
             for cell in self._cells(*self.spans[box]):
-                self.files[cell].discard(box)
+                filed = files[cell]
+                filed.discard(box)
+                if not filed:
+                    del files[cell]
 
     def touching(self, lo, hi) -> list[int]:
         """The rectangles present that meet the closed window ``(lo, hi)``, sorted."""
-        size = self.size
-        i0, j0 = math.floor(lo[0] / size), math.floor(lo[1] / size)
-        i1, j1 = math.floor(hi[0] / size), math.floor(hi[1] / size)
-        files = self.files
         found: set[int] = set()
-        for cell in self._cells(i0, j0, i1, j1):
-            if cell in files:
-                found.update(files[cell])
+        for level, files in self.files.items():
+            size = self.sizes[level]
+            i0, j0 = math.floor(lo[0] / size), math.floor(lo[1] / size)
+            i1, j1 = math.floor(hi[0] / size), math.floor(hi[1] / size)
+            if (i1 - i0 + 1) * (j1 - j0 + 1) <= len(files):
+                for cell in self._cells(i0, j0, i1, j1):
+                    if cell in files:
+                        found.update(files[cell])
+            else:  # a window wider than what is filed: look at what is filed
+                for (i, j), filed in files.items():
+                    if i0 <= i <= i1 and j0 <= j <= j1:
+                        found.update(filed)
         corners = self.corners
         x0, y0, x1, y1 = lo[0], lo[1], hi[0], hi[1]
         return sorted(

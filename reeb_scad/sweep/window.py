@@ -44,6 +44,8 @@ class Chain:
 
 @dataclass
 class WindowLevel:
+    """What a height looks like inside one window."""
+
     chains: list[Chain] = field(default_factory=list)
     faced: set[int] = field(default_factory=set)  # level components with a face at t
     points: dict[int, tuple[float, float]] = field(default_factory=dict)  # a face's centre each
