@@ -28,7 +28,7 @@ from reeb_scad.graph import component_count, equivalent  # noqa: E402
 
 SIZES = {
     "sparse": [1000, 10000, 100000],
-    "dense": [100, 300, 1000, 3000, 10000],
+    "dense": [100, 300, 1000, 3000, 10000, 30000],
     "lattice": [1000, 10000],
     "bars": [30, 100],
 }
