@@ -201,20 +201,20 @@ def _atlas(rects, side, owner, lo, hi, base: int):
 
     levels = [WindowLevel() for _ in range(count)]
     fp, fc = np.nonzero(a != b)
+    faced, first = np.unique(label_of(fp * cols + fc), return_index=True)
+    fp, fc = fp[first], fc[first]  # one face of each faced component
     f_block = np.searchsorted(row0, fp, side="right") - 1
     fx = xs[x_first[f_block] + fp - row0[f_block] - 1]
     fx1 = xs[x_first[f_block] + fp - row0[f_block]]
     fy, fy1 = ys[y_first[f_block] + fc - 1], ys[y_first[f_block] + fc]
     for k, comp, x, y in zip(
         f_block.tolist(),
-        label_of(fp * cols + fc).tolist(),
+        faced.tolist(),
         ((fx + fx1) / 2).tolist(),
         ((fy + fy1) / 2).tolist(),
     ):
-        level = levels[k]
-        if comp not in level.faced:
-            level.faced.add(comp)
-            level.points[comp] = (x, y)
+        levels[k].faced.add(comp)
+        levels[k].points[comp] = (x, y)
 
     geometry = (
         xs.tolist(),
