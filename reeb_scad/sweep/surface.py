@@ -11,11 +11,13 @@ from one height to the next (:mod:`reeb_scad.sweep.boundary`).  At a height
 the cross-section changes only under the boxes that start or end there: each
 gets a window a little larger than itself, windows that touch are merged,
 and inside them the chains below and above t and the level components at t
-are found on a small grid (:mod:`reeb_scad.sweep.window`).  The rectangles a
-window needs are found in a grid of buckets.  Only the loops that meet a face
-at t are cut and joined again; every other loop goes through unchanged, as
-long as it is.  A level component with one loop below and one above is
-regular and passes the arc on.
+are found on a small grid (:mod:`reeb_scad.sweep.window`), the windows of
+many heights together.  The rectangles a window needs are found in grids of
+buckets sized to them.  Only the loops that meet a face at t are cut and
+joined again; every other loop goes through unchanged, however long it is.
+A box that touches no other rectangle where it starts or ends just adds or
+drops the loop round it.  A level component with one loop below and one
+above is regular and passes the arc on.
 """
 
 from __future__ import annotations
