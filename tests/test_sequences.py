@@ -5,6 +5,7 @@ from hypothesis import strategies as st
 
 from reeb_scad.sweep.sequences import (
     Node,
+    at,
     build,
     cut,
     insert_after,
@@ -24,8 +25,8 @@ def _check(root, expected):
     """The tree holds ``expected`` in order, with sound sizes, parents and priorities."""
     nodes = list(items(root))
     assert [node.item for node in nodes] == expected
-    for at, node in enumerate(nodes):
-        assert position(node) == at
+    for index, node in enumerate(nodes):
+        assert position(node) == index and at(root, index) is node
         assert root_of(node) is root
         for child in (node.left, node.right):
             if child is not None:

@@ -24,6 +24,7 @@ from bisect import bisect_left, bisect_right
 from reeb_scad.connectivity import UnionFind
 from reeb_scad.sweep.sequences import (
     Node,
+    at,
     build,
     cut,
     insert_after,
@@ -53,11 +54,7 @@ class Boundary:
 
     # The segments filed by line: their low ends sorted, and their nodes.
     def _file(self, node: Node) -> None:
-        x0, y0, x1, y1 = node.item
-        if y0 == y1:
-            key, low = (0, y0), (x0 if x0 < x1 else x1)
-        else:
-            key, low = (1, x0), (y0 if y0 < y1 else y1)
+        key, low, _ = _line(*node.item)
         node.filed = (key, low)
         starts, nodes = self.lines.setdefault(key, ([], []))
         at = bisect_right(starts, low)
@@ -107,9 +104,9 @@ class Boundary:
         whose chain runs from ``p`` towards ``inward`` (or arrives from it)."""
         return self._split(self._along(p, inward), p)
 
-    def loop_of(self, chain: Chain) -> int:
-        """The number of the loop a chain below t lies on."""
-        return root_of(self._along(chain.points[0], chain.points[1])).loop
+    def root_of(self, chain: Chain) -> Node:
+        """The root of the sequence of the loop a chain below t lies on."""
+        return root_of(self._along(chain.points[0], chain.points[1]))
 
     def _new_loop(self, parts: list[Node]) -> int:
         """A new loop of the sequences ``parts`` one after another; its number."""
@@ -164,9 +161,12 @@ class Boundary:
         # A chain with no face is the same below and above: it stays in its
         # loop, as part of what lies outside the cuts.
         chains_of: dict[int, list[Chain]] = {}
+        roots: dict[int, Node] = {}
         for chain in below:
             if chain.component in faced:
-                chains_of.setdefault(self.loop_of(chain), []).append(chain)
+                root = self.root_of(chain)
+                roots[root.loop] = root
+                chains_of.setdefault(root.loop, []).append(chain)
         touched = chains_of.keys()
 
         joined = UnionFind()
@@ -179,7 +179,7 @@ class Boundary:
             if first.start is None:  # a closed loop inside a window
                 if len(chains) != 1:
                     raise AssertionError("a closed chain is not the whole loop")
-                self._drop(root_of(self._along(first.points[0], first.points[1])))
+                self._drop(roots[loop])  # no cut has changed its tree
                 continue
             ends = []
             for chain in chains:
@@ -240,13 +240,13 @@ class Boundary:
 
     def _cut_out(self, ends: list, leaving: dict) -> None:
         """Cut one loop's chains below t out of it, filing the parts left outside."""
-        size = root_of(ends[0][1]).size
+        root = root_of(ends[0][1])
+        size = root.size
         marked = sorted(
             ((position(entering), position(last), chain) for chain, entering, last in ends),
             key=lambda mark: mark[0],
         )
         shift = marked[0][0]
-        root = root_of(ends[0][1])
         head, tail = cut(root, shift)
         rest = join(tail, head)
         spans = [((s - shift) % size, (e - shift) % size, chain) for s, e, chain in marked]
@@ -266,25 +266,12 @@ class Boundary:
 
 
 def _next(node: Node) -> Node:
+    """The node after ``node`` in its cyclic sequence."""
     root = root_of(node)
-    at = (position(node) + 1) % root.size
-    return _at(root, at)
+    return at(root, (position(node) + 1) % root.size)
 
 
 def _previous(node: Node) -> Node:
+    """The node before ``node`` in its cyclic sequence."""
     root = root_of(node)
-    at = (position(node) - 1) % root.size
-    return _at(root, at)
-
-
-def _at(root: Node, k: int) -> Node:
-    node = root
-    while True:
-        before = node.left.size if node.left is not None else 0
-        if k < before:
-            node = node.left
-        elif k == before:
-            return node
-        else:
-            k -= before + 1
-            node = node.right
+    return at(root, (position(node) - 1) % root.size)

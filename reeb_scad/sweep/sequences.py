@@ -143,6 +143,20 @@ def position(node: Node) -> int:
     return at
 
 
+def at(root: Node, k: int) -> Node:
+    """The node at index ``k`` of the sequence at ``root``."""
+    node = root
+    while True:
+        before = _size(node.left)
+        if k < before:
+            node = node.left
+        elif k == before:
+            return node
+        else:
+            k -= before + 1
+            node = node.right
+
+
 def build(nodes: Iterable[Node]) -> Node | None:
     """One sequence of ``nodes`` (fresh, unlinked), in order, in linear time; its root."""
     spine: list[Node] = []  # the right spine of the tree so far, top first

@@ -177,12 +177,14 @@ def _levels(rects, low, high, near, counts, t, lo, hi):
 
 def _alone(corners: list, box: int, near: list[int]) -> bool:
     """Whether no rectangle but the box's own among ``near`` touches it."""
-    (x0, y0), (x1, y1) = corners[box]
-    for other in near:
-        (a0, b0), (a1, b1) = corners[other]
-        if other != box and a0 <= x1 and a1 >= x0 and b0 <= y1 and b1 >= y0:
-            return False
-    return True
+    lo, hi = corners[box]
+    return not any(other != box and _meets(corners[other], lo, hi) for other in near)
+
+
+def _meets(rect, lo, hi) -> bool:
+    """Whether the closed rectangle ``rect`` meets the closed window ``(lo, hi)``."""
+    (x0, y0), (x1, y1) = rect
+    return x0 <= hi[0] and x1 >= lo[0] and y0 <= hi[1] and y1 >= lo[1]
 
 
 def window_of(rect, buckets: Buckets):
@@ -202,13 +204,13 @@ def windows(rects: np.ndarray, changed: list[int], buckets: Buckets):
     """
     own = rects[changed]
     margin = WINDOW_MARGIN * (own[:, 1] - own[:, 0]).max(axis=1, keepdims=True)
-    lo, hi = own[:, 0] - margin, own[:, 1] + margin
+    lo, hi = _merged(own[:, 0] - margin, own[:, 1] + margin)
     while True:
-        lo, hi = _merged(lo, hi)
         found = [_settled(lo[k].tolist(), hi[k].tolist(), buckets) for k in range(len(lo))]
-        lo = np.array([w[0] for w in found])
-        hi = np.array([w[1] for w in found])
-        if len(_merged(lo, hi)[0]) == len(lo):
+        settled_lo = np.array([w[0] for w in found])
+        settled_hi = np.array([w[1] for w in found])
+        lo, hi = _merged(settled_lo, settled_hi)
+        if len(lo) == len(found):  # widening made none touch
             return found
 
 
@@ -249,7 +251,7 @@ def _merged(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         np.minimum.at(new_lo, labels, lo)
         np.maximum.at(new_hi, labels, hi)
         lo, hi = new_lo, new_hi
-    return lo.copy(), hi.copy()
+    return lo, hi
 
 
 class Buckets:
@@ -309,12 +311,4 @@ class Buckets:
                     if i0 <= i <= i1 and j0 <= j <= j1:
                         found.update(filed)
         corners = self.corners
-        x0, y0, x1, y1 = lo[0], lo[1], hi[0], hi[1]
-        return sorted(
-            box
-            for box in found
-            if corners[box][0][0] <= x1
-            and corners[box][1][0] >= x0
-            and corners[box][0][1] <= y1
-            and corners[box][1][1] >= y0
-        )
+        return sorted(box for box in found if _meets(corners[box], lo, hi))

@@ -106,8 +106,9 @@ def levels_of(rects, side, owner, lo, hi) -> list[WindowLevel]:
         chunk_of[index] = len(chunks) - 1
         chunks[-1].append(index)
         rows += width[index]
-    by_chunk = np.argsort(chunk_of[owner], kind="stable")
-    bounds = np.searchsorted(chunk_of[owner][by_chunk], np.arange(len(chunks) + 1))
+    rect_chunk = chunk_of[owner]
+    by_chunk = np.argsort(rect_chunk, kind="stable")
+    bounds = np.searchsorted(rect_chunk[by_chunk], np.arange(len(chunks) + 1))
     base = 0
     for c, chunk in enumerate(chunks):
         if not chunk:
