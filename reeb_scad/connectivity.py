@@ -1,4 +1,4 @@
-"""Connected components: a union-find over integer keys, and vectorised labelling.
+"""Connected components: a union-find, and vectorised labelling with numpy.
 
 Also the runs of indices that gather the rows of compressed adjacency arrays.
 """
@@ -9,13 +9,25 @@ import numpy as np
 
 
 class UnionFind:
-    """Union-find over integer keys, created on first use (path halving)."""
+    """Union-find over hashable keys, each created on first use (path halving).
+
+    >>> sets = UnionFind()
+    >>> sets.union(1, 2, 3)
+    1
+    >>> sets.union(7, 8)
+    7
+    >>> sets[3] == sets[1], sets[7] == sets[1]
+    (True, False)
+    >>> sorted(sorted(s) for s in sets.to_sets())
+    [[1, 2, 3], [7, 8]]
+    """
 
     def __init__(self) -> None:
-        self.parent: dict[int, int] = {}
+        self._parent: dict = {}
 
-    def find(self, key: int) -> int:
-        parent = self.parent
+    def find(self, key):
+        """The representative of ``key``'s set (``key`` is added if new)."""
+        parent = self._parent
         parent.setdefault(key, key)
         root = key
         while parent[root] != root:
@@ -23,6 +35,37 @@ class UnionFind:
         while parent[key] != root:
             parent[key], key = root, parent[key]
         return root
+
+    __getitem__ = find
+
+    def union(self, first, *others):
+        """Join the sets of all the keys; the representative of ``first``'s set
+        stands for the union, which is returned."""
+        find, parent = self.find, self._parent
+        root = find(first)
+        for key in others:
+            other = find(key)
+            if other != root:
+                parent[other] = root
+        return root
+
+    def __contains__(self, key) -> bool:
+        return key in self._parent
+
+    def __iter__(self):
+        """Every key added so far, in the order added."""
+        return iter(self._parent)
+
+    def __len__(self) -> int:
+        return len(self._parent)
+
+    def to_sets(self) -> list[list]:
+        """The sets, each a list of keys in the order added."""
+        sets: dict = {}
+        find = self.find
+        for key in list(self._parent):
+            sets.setdefault(find(key), []).append(key)
+        return list(sets.values())
 
 
 def label_components(n: int, pairs: np.ndarray) -> np.ndarray:

@@ -1,17 +1,27 @@
-"""Which boxes touch, found by sort and sweep (never all pairs).
+"""Which boxes touch, found on a uniform grid of cells (never all pairs).
 
 Two closed boxes intersect in a box; its dimension says how they touch:
 3 (overlap in volume), 2 (a shared face patch), 1 (only an edge), 0 (only a
 corner).  Boxes are *connected* when that dimension is at least 2; lower
 contacts are reported to the user, since they look joined but are not.
+
+>>> boxes = np.array([[[0, 0, 0], [1, 1, 1]], [[1, 0, 0], [2, 1, 1]],
+...                   [[2, 1, 0], [3, 2, 1]]], float)
+>>> contacts = touching_pairs(boxes)
+>>> contacts.pairs.tolist(), contacts.dims.tolist()
+([[0, 1], [1, 2]], [2, 1])
+>>> contacts.connected.tolist()
+[[0, 1]]
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import NamedTuple
 
 import numpy as np
 
+from reeb_scad.axes import plane_axes
 from reeb_scad.connectivity import ranges
 
 # Candidate pairs examined per vectorised step: bounds the temporary arrays.
@@ -23,11 +33,28 @@ _SLAB_ENTRIES = 1 << 17
 _CELL_SAMPLE = 1 << 14
 
 
-def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+class Contacts(NamedTuple):
+    """Pairs ``i < j`` of touching boxes (k, 2) and the dimension of each contact (k,)."""
+
+    pairs: np.ndarray
+    dims: np.ndarray
+
+    @property
+    def connected(self) -> np.ndarray:
+        """The pairs that share a face patch or volume: connected boxes."""
+        return self.pairs[self.dims >= 2]
+
+    @property
+    def thin(self) -> np.ndarray:
+        """The pairs that touch only along an edge or at a corner."""
+        return self.pairs[self.dims < 2]
+
+
+def touching_pairs(boxes: np.ndarray) -> Contacts:
     """All pairs ``i < j`` of intersecting closed boxes, and each intersection's dimension.
 
-    Returns ``(pairs, dims)``: an int64 array of shape (k, 2) and an int8 array
-    of shape (k,).  Boxes are binned on a uniform grid (cells a small multiple
+    Returns :class:`Contacts` ``(pairs, dims)``: an int64 array of shape (k, 2)
+    and an int8 array of shape (k,).  Boxes are binned on a uniform grid (cells a small multiple
     of a typical box, by estimated cost); pairs are tested only within a cell
     and reported only in the cell that holds the lower corner of their
     intersection, so each pair is found once.  Sparse models cost
@@ -65,7 +92,7 @@ def touching_pairs(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             found_dims.append(dim)
     if not found_pairs:
         return _empty()
-    return np.concatenate(found_pairs).astype(np.int64), np.concatenate(found_dims)
+    return Contacts(np.concatenate(found_pairs).astype(np.int64), np.concatenate(found_dims))
 
 
 def _slab_axes(boxes: np.ndarray) -> tuple[int, int, int] | None:
@@ -73,7 +100,7 @@ def _slab_axes(boxes: np.ndarray) -> tuple[int, int, int] | None:
     for axis in (2, 0, 1):
         bottoms = boxes[:, 0, axis]
         if (bottoms[1:] >= bottoms[:-1]).all():
-            return (axis, *(a for a in range(3) if a != axis))
+            return (axis, *plane_axes(axis))
     return None
 
 
@@ -179,8 +206,8 @@ def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray
     return cells[int(np.argmin(cost)), 0]
 
 
-def _empty() -> tuple[np.ndarray, np.ndarray]:
-    return np.empty((0, 2), np.int64), np.empty(0, np.int8)
+def _empty() -> Contacts:
+    return Contacts(np.empty((0, 2), np.int64), np.empty(0, np.int8))
 
 
 def _chunks(counts: np.ndarray) -> Iterator[tuple[int, int]]:

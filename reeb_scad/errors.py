@@ -1,4 +1,27 @@
-"""Positions in a source file, diagnostics, and the error type of bad input."""
+"""Positions in a source file, diagnostics, and the errors of bad input or output.
+
+Every error the package raises on purpose is a :class:`ReebScadError`, so a
+caller can catch them all; its subclasses say what kind of thing went wrong,
+so a caller can also tell "not supported yet" from "wrong input":
+
+- :class:`ScadSyntaxError`: the source text does not parse;
+- :class:`UnsupportedError`: valid OpenSCAD that reeb-scad does not evaluate;
+- :class:`BadValueError`: a value that cannot make a model (a coordinate that
+  overflows a double, a model with no geometry);
+- :class:`InputFileError`: an input that cannot be read (a missing file, a
+  bad byte, a mesh that is not a closed 2-manifold);
+- :class:`OutputFileError`: an output that cannot be written.
+
+Each formats itself as compilers do: ``file:line:col: error: message``.
+
+>>> pos = SourcePos("model.scad", 3, 7)
+>>> print(UnsupportedError("sphere() is not supported", pos))
+model.scad:3:7: error: sphere() is not supported
+>>> isinstance(UnsupportedError("x"), ReebScadError)
+True
+>>> print(Diagnostic("cube has no volume", pos))
+model.scad:3:7: warning: cube has no volume
+"""
 
 from __future__ import annotations
 
@@ -19,7 +42,11 @@ class SourcePos:
 
 @dataclass(frozen=True, slots=True)
 class Diagnostic:
-    """A warning about the input, with its position where one exists."""
+    """A warning about the input, with its position where one exists.
+
+    Diagnostics stay objects until they are shown: ``str()`` gives the
+    warning line, :meth:`as_error` the line ``--strict`` prints instead.
+    """
 
     message: str
     pos: SourcePos | None = None
@@ -28,9 +55,13 @@ class Diagnostic:
     def __str__(self) -> str:
         return _format(self.pos, self.file, "warning", self.message)
 
+    def as_error(self) -> str:
+        """The diagnostic as an error line, as ``--strict`` reports it."""
+        return _format(self.pos, self.file, "error", self.message) + " [--strict]"
+
 
 class ReebScadError(Exception):
-    """Bad input: formatted as ``file:line:col: error: message``."""
+    """Bad input or output: formatted as ``file:line:col: error: message``."""
 
     def __init__(self, message: str, pos: SourcePos | None = None, file: str | None = None):
         super().__init__(message)
@@ -40,6 +71,26 @@ class ReebScadError(Exception):
 
     def __str__(self) -> str:
         return _format(self.pos, self.file, "error", self.message)
+
+
+class ScadSyntaxError(ReebScadError):
+    """The source text is not OpenSCAD."""
+
+
+class UnsupportedError(ReebScadError):
+    """Valid OpenSCAD that reeb-scad does not evaluate (yet)."""
+
+
+class BadValueError(ReebScadError):
+    """A value that cannot make a model: overflow, no geometry."""
+
+
+class InputFileError(ReebScadError):
+    """An input that cannot be read, or a mesh that is not a closed 2-manifold."""
+
+
+class OutputFileError(ReebScadError):
+    """An output that cannot be written."""
 
 
 def _format(pos: SourcePos | None, file: str | None, severity: str, message: str) -> str:

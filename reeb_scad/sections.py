@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from reeb_scad.axes import plane_axes
 from reeb_scad.connectivity import label_components
 
 
@@ -23,7 +24,7 @@ class Hole:
 
 def find_hole(boxes: np.ndarray, axis: int) -> Hole | None:
     """The lowest slab between critical heights whose cross-section has a hole."""
-    plane = [a for a in range(3) if a != axis]
+    plane = list(plane_axes(axis))
     heights = np.unique(boxes[:, :, axis])
     for low, high in zip(heights[:-1], heights[1:]):
         active = boxes[(boxes[:, 0, axis] <= low) & (boxes[:, 1, axis] >= high)][:, :, plane]

@@ -34,12 +34,17 @@ def summary(graph: nx.MultiDiGraph, title: str | None = None) -> str:
         counts[kind] += 1
     by_kind = ", ".join(f"{counts[k]} {k}" for k in KINDS if counts[k])
     lines.append(
-        f"{_plural(graph.number_of_nodes(), 'node')} ({by_kind}), "
-        f"{_plural(graph.number_of_edges(), 'arc')}, {_plural(loop_count(graph), 'loop')}, "
-        f"{_plural(component_count(graph), 'component')}"
+        f"{plural(graph.number_of_nodes(), 'node')} ({by_kind}), "
+        f"{plural(graph.number_of_edges(), 'arc')}, {plural(loop_count(graph), 'loop')}, "
+        f"{plural(component_count(graph), 'component')}"
     )
     return "\n".join(lines) + "\n"
 
 
-def _plural(count: int, noun: str) -> str:
-    return f"{count} {noun}" + ("" if count == 1 else "s")
+def plural(count: int, noun: str, nouns: str | None = None) -> str:
+    """``count`` and the noun, plural unless the count is one.
+
+    >>> plural(1, "arc"), plural(3, "arc"), plural(2, "box", "boxes")
+    ('1 arc', '3 arcs', '2 boxes')
+    """
+    return f"{count} {noun if count == 1 else nouns or noun + 's'}"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from reeb_scad.errors import ReebScadError
+from reeb_scad.errors import InputFileError, ReebScadError
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
 
 MESH_SUFFIXES = (".off", ".stl", ".obj", ".ply", ".glb", ".gltf", ".3mf", ".dae")
@@ -20,14 +20,14 @@ def load_mesh(path: str | Path) -> TriangleMesh:
 
     name = str(path)
     if not Path(path).is_file():
-        raise ReebScadError("cannot read the file: No such file or directory", file=name)
+        raise InputFileError("cannot read the file: No such file or directory", file=name)
     try:
         loaded = trimesh.load(name, force="mesh", process=True)
     except Exception as exc:  # trimesh raises many kinds on malformed files
-        raise ReebScadError(f"cannot read the mesh: {exc}", file=name) from None
+        raise InputFileError(f"cannot read the mesh: {exc}", file=name) from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise ReebScadError("the file holds no triangles", file=name)
+        raise InputFileError("the file holds no triangles", file=name)
     try:
         return validated_mesh(loaded.vertices, loaded.faces, "the mesh")
     except ReebScadError as exc:
-        raise ReebScadError(exc.message, file=name) from None
+        raise type(exc)(exc.message, file=name) from None

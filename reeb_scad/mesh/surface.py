@@ -17,7 +17,8 @@ from functools import cached_property
 import numpy as np
 
 from reeb_scad.connectivity import label_components
-from reeb_scad.errors import ReebScadError
+from reeb_scad.errors import InputFileError
+from reeb_scad.text import plural
 
 
 @dataclass(frozen=True)
@@ -59,9 +60,9 @@ class EdgeTable:
             at = f"vertices {u} and {v}"
             if vertices is not None:
                 at += " at " + " - ".join(_point(vertices[i]) for i in (u, v))
-            raise ReebScadError(
+            raise InputFileError(
                 f"{where} is not a closed 2-manifold: {problem}, the edge between {at} has "
-                f"{int(counts[bad])} triangle{'s' if counts[bad] != 1 else ''} "
+                f"{plural(int(counts[bad]), 'triangle')} "
                 f"({int((counts == 1).sum())} boundary and {int((counts > 2).sum())} non-manifold "
                 "edges in all)"
             )
@@ -76,21 +77,21 @@ def validated_mesh(vertices, triangles, where: str = "the mesh") -> TriangleMesh
     vertices = np.ascontiguousarray(vertices, dtype=np.float64)
     triangles = np.ascontiguousarray(triangles, dtype=np.int64)
     if len(triangles) == 0:
-        raise ReebScadError(f"{where} has no triangles")
+        raise InputFileError(f"{where} has no triangles")
     if not np.isfinite(vertices).all():
-        raise ReebScadError(f"{where} has vertices that are not finite numbers")
+        raise InputFileError(f"{where} has vertices that are not finite numbers")
     repeated = (
         (triangles[:, 0] == triangles[:, 1])
         | (triangles[:, 1] == triangles[:, 2])
         | (triangles[:, 0] == triangles[:, 2])
     )
     if repeated.any():
-        raise ReebScadError(
+        raise InputFileError(
             f"{where} has a degenerate triangle (number {int(np.nonzero(repeated)[0][0])}) "
             "that repeats a vertex"
         )
     if triangles.min() < 0 or triangles.max() >= len(vertices):
-        raise ReebScadError(f"{where} has triangles that refer to missing vertices")
+        raise InputFileError(f"{where} has triangles that refer to missing vertices")
     edges = EdgeTable.build(triangles, len(vertices), where, vertices)
     vertices, triangles = _split_pinched_vertices(vertices, triangles, edges)
     return TriangleMesh(vertices, triangles)

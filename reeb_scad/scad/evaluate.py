@@ -14,7 +14,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from reeb_scad.errors import Diagnostic, ReebScadError, SourcePos
+from reeb_scad.errors import BadValueError, Diagnostic, SourcePos, UnsupportedError
 from reeb_scad.model import Model
 from reeb_scad.scad import ast
 
@@ -50,7 +50,7 @@ class _Evaluator:
             if isinstance(statement, ast.Block):
                 stack.extend((child, offset) for child in reversed(statement.body))
             elif isinstance(statement, ast.Unsupported):
-                raise ReebScadError(
+                raise UnsupportedError(
                     f"{statement.what} is not supported ({SUPPORTED})", statement.pos
                 )
             elif statement.name == "cube":
@@ -63,7 +63,7 @@ class _Evaluator:
                 self.bind(statement, ())
                 stack.extend((child, offset) for child in reversed(statement.children))
             else:
-                raise ReebScadError(
+                raise UnsupportedError(
                     f"{statement.name}() is not supported ({SUPPORTED})", statement.pos
                 )
         return self.model()
@@ -105,12 +105,12 @@ class _Evaluator:
         try:
             return self._value(expr)
         except RecursionError:
-            raise ReebScadError("expression nested too deeply", expr.pos) from None
+            raise UnsupportedError("expression nested too deeply", expr.pos) from None
 
     def _value(self, expr: ast.Expr) -> Value:
         if isinstance(expr, ast.Number):
             if expr.value is None:
-                raise ReebScadError(
+                raise BadValueError(
                     f"number {expr.text} is out of range (larger than a double)", expr.pos
                 )
             return expr.value
@@ -124,7 +124,7 @@ class _Evaluator:
             return _negate(self._value(expr.operand))
         if isinstance(expr, ast.Plus):
             return self._value(expr.operand)
-        raise ReebScadError(
+        raise UnsupportedError(
             f"{expr.what} is not supported ({SUPPORTED}, with literal arguments)", expr.pos
         )
 
@@ -191,19 +191,19 @@ class _Evaluator:
 
     def model(self) -> Model:
         if not self.corners:
-            raise ReebScadError("the model has no geometry", file=self.file)
+            raise BadValueError("the model has no geometry", file=self.file)
         boxes = np.empty((len(self.corners), 2, 3), dtype=np.float64)
         flat = boxes.reshape(-1, 6)
         for row, corners in enumerate(self.corners):
             try:
                 flat[row] = [float(c) for c in corners]  # the one rounding
             except OverflowError:
-                raise ReebScadError(
+                raise BadValueError(
                     "cube coordinates overflow a double", self.sources[row]
                 ) from None
         if not np.isfinite(boxes).all():
             row = int(np.nonzero(~np.isfinite(flat).all(axis=1))[0][0])
-            raise ReebScadError("cube coordinates overflow a double", self.sources[row])
+            raise BadValueError("cube coordinates overflow a double", self.sources[row])
         sources = self.sources
         thin = (boxes[:, 1] <= boxes[:, 0]).any(axis=1)
         if thin.any():
@@ -215,7 +215,7 @@ class _Evaluator:
             boxes = boxes[~thin]
             sources = [s for s, t in zip(sources, thin) if not t]
             if not len(boxes):
-                raise ReebScadError("the model has no geometry", file=self.file)
+                raise BadValueError("the model has no geometry", file=self.file)
         return Model(boxes, tuple(sources), tuple(self.warnings), self.file)
 
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from reeb_scad.errors import ReebScadError, SourcePos
+from reeb_scad.errors import InputFileError, ScadSyntaxError, SourcePos
 from reeb_scad.scad import ast
 
 # Decimal exponents beyond this are settled without building huge integers:
@@ -231,7 +231,7 @@ def decode_source(data: bytes, file: str | None = None) -> str:
         before = data[: exc.start]
         line = before.count(b"\n") + 1
         column = len(before) - (before.rfind(b"\n") + 1) + 1
-        raise ReebScadError(
+        raise InputFileError(
             f"invalid UTF-8 byte 0x{data[exc.start]:02x}", SourcePos(file, line, column)
         ) from None
     return text.removeprefix("\ufeff")
@@ -265,28 +265,28 @@ _TOKEN_NAMES = {
 }
 
 
-def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> ReebScadError:
+def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> ScadSyntaxError:
     if isinstance(exc, UnexpectedEOF) or (
         isinstance(exc, UnexpectedToken) and exc.token.type == "$END"
     ):
         lines = text.split("\n")
         pos = SourcePos(file, len(lines), len(lines[-1]) + 1)
-        return ReebScadError("syntax error: unexpected end of input", pos)
+        return ScadSyntaxError("syntax error: unexpected end of input", pos)
     pos = SourcePos(file, exc.line, exc.column)
     offset = exc.pos_in_stream if isinstance(exc, UnexpectedCharacters) else exc.token.start_pos
     rest = text[offset : offset + 2]
     if rest == "/*":
-        return ReebScadError("syntax error: unterminated /* comment", pos)
+        return ScadSyntaxError("syntax error: unterminated /* comment", pos)
     if rest[:1] == '"':
-        return ReebScadError("syntax error: unterminated string", pos)
+        return ScadSyntaxError("syntax error: unterminated string", pos)
     if isinstance(exc, UnexpectedCharacters):
         char = text[exc.pos_in_stream]
         shown = repr(char) if char.isprintable() else f"character U+{ord(char):04X}"
-        return ReebScadError(f"syntax error: unexpected {shown}", pos)
+        return ScadSyntaxError(f"syntax error: unexpected {shown}", pos)
     assert isinstance(exc, UnexpectedToken)
     token = exc.token
     message = f"syntax error: unexpected '{token}'"
     expected = sorted(_TOKEN_NAMES.get(t, f"'{t}'") for t in exc.expected if t in _TOKEN_NAMES)
     if expected and len(expected) <= 4:
         message += f" (expected {' or '.join(expected)})"
-    return ReebScadError(message, pos)
+    return ScadSyntaxError(message, pos)
