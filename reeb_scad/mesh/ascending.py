@@ -55,44 +55,8 @@ def ascending_paths(mesh: TriangleMesh, height: np.ndarray) -> tuple[RawGraph, l
     Returns the graph (nodes at critical vertices, with their positions) and
     the vertex id of each node.
     """
-    nv = len(mesh.vertices)
-    order = np.lexsort((np.arange(nv), height))
-    rank = np.empty(nv, np.int64)
-    rank[order] = np.arange(nv)
-    changes, all_above = classify(mesh, rank)
-    is_min = (changes == 0) & all_above
-    is_max = (changes == 0) & ~all_above
-    is_saddle = changes >= 4
-
-    edges = mesh.edges
-    endpoints = edges.endpoints
-    # Orient every edge upward in rank: low, high.
-    swap = rank[endpoints[:, 0]] > rank[endpoints[:, 1]]
-    low = np.where(swap, endpoints[:, 1], endpoints[:, 0])
-    high = np.where(swap, endpoints[:, 0], endpoints[:, 1])
-    tracer = _ContourTracer(edges.of_triangle, edges.triangles_of, rank[low], rank[high])
-
-    # Incident edges of every vertex, as CSR arrays.
-    incident_order = np.argsort(np.concatenate([low, high]), kind="stable")
-    incident_edge = np.concatenate([np.arange(len(low))] * 2)[incident_order]
-    incident_ptr = np.searchsorted(np.concatenate([low, high])[incident_order], np.arange(nv + 1))
-    low_l, high_l, rank_l = low.tolist(), high.tolist(), rank.tolist()
-
-    def incident(v: int) -> list[int]:
-        return incident_edge[incident_ptr[v] : incident_ptr[v + 1]].tolist()
-
-    # Critical sets: for each maximum and saddle q, mark the edges of the
-    # contour loops just below q that pass through q's downward edges.
-    marks: dict[int, int] = {}  # edge -> lowest-ranked critical vertex whose set holds it
-    for q in np.nonzero(is_max | is_saddle)[0][np.argsort(rank[is_max | is_saddle])].tolist():
-        level = rank_l[q] - 0.5
-        seen: set[int] = set()
-        for e in incident(q):
-            if high_l[e] == q and e not in seen:
-                for member in tracer.loop(e, level):
-                    seen.add(member)
-                    marks.setdefault(member, q)  # q visited in rank order: keep the lowest
-
+    climb = _Climb(mesh, height)
+    marks = climb.critical_sets()
     graph = RawGraph()
     node_of: dict[int, int] = {}
 
@@ -101,35 +65,89 @@ def ascending_paths(mesh: TriangleMesh, height: np.ndarray) -> tuple[RawGraph, l
             node_of[v] = graph.add_node(float(height[v]), tuple(mesh.vertices[v]))
         return node_of[v]
 
-    # Neighbour lists for the climb.
-    neighbours = [[] for _ in range(nv)]
-    for e, (a, b) in enumerate(zip(low_l, high_l)):
-        neighbours[a].append((rank_l[b], b, e))
+    for p, q in climb.arcs(marks):
+        graph.arcs.append((node(p), node(q)))
+    for q in np.nonzero(climb.is_max)[0].tolist():
+        node(q)
+    return graph, list(node_of)
 
-    def climb(start_edge: int) -> int:
+
+class _Climb:
+    """The mesh's vertices ranked by height, their kinds, and edges oriented upward."""
+
+    def __init__(self, mesh: TriangleMesh, height: np.ndarray) -> None:
+        nv = len(mesh.vertices)
+        order = np.lexsort((np.arange(nv), height))
+        rank = np.empty(nv, np.int64)
+        rank[order] = np.arange(nv)
+        changes, all_above = classify(mesh, rank)
+        self.is_min = (changes == 0) & all_above
+        self.is_max = (changes == 0) & ~all_above
+        self.is_saddle = changes >= 4
+        self.rank = rank
+        endpoints = mesh.edges.endpoints
+        # Orient every edge upward in rank: low, high.
+        swap = rank[endpoints[:, 0]] > rank[endpoints[:, 1]]
+        low = np.where(swap, endpoints[:, 1], endpoints[:, 0])
+        high = np.where(swap, endpoints[:, 0], endpoints[:, 1])
+        self.tracer = _ContourTracer(
+            mesh.edges.of_triangle, mesh.edges.triangles_of, rank[low], rank[high]
+        )
+        # Incident edges of every vertex, as CSR arrays.
+        ends = np.concatenate([low, high])
+        incident_order = np.argsort(ends, kind="stable")
+        self.incident_edge = np.concatenate([np.arange(len(low))] * 2)[incident_order]
+        self.incident_ptr = np.searchsorted(ends[incident_order], np.arange(nv + 1))
+        self.low, self.high, self.rank_l = low.tolist(), high.tolist(), rank.tolist()
+        # Neighbour lists for the climb.
+        self.neighbours: list[list[tuple[int, int, int]]] = [[] for _ in range(nv)]
+        for e, (a, b) in enumerate(zip(self.low, self.high)):
+            self.neighbours[a].append((self.rank_l[b], b, e))
+
+    def incident(self, v: int) -> list[int]:
+        return self.incident_edge[self.incident_ptr[v] : self.incident_ptr[v + 1]].tolist()
+
+    def critical_sets(self) -> dict[int, int]:
+        """For each maximum and saddle q, the edges of the contour loops just below q
+        that pass through q's downward edges; each edge -> the lowest such q."""
+        rank, high = self.rank, self.high
+        marks: dict[int, int] = {}
+        upper = self.is_max | self.is_saddle
+        for q in np.nonzero(upper)[0][np.argsort(rank[upper])].tolist():
+            level = self.rank_l[q] - 0.5
+            seen: set[int] = set()
+            for e in self.incident(q):
+                if high[e] == q and e not in seen:
+                    for member in self.tracer.loop(e, level):
+                        seen.add(member)
+                        marks.setdefault(member, q)  # q visited in rank order: keep the lowest
+        return marks
+
+    def arcs(self, marks: dict[int, int]):
+        """(lower, upper) vertex of each arc: ascending paths from every minimum, and
+        from every saddle once per contour loop just above it."""
+        low, high, rank_l = self.low, self.high, self.rank_l
+        for p in np.nonzero(self.is_min | self.is_saddle)[0].tolist():
+            ups = [e for e in self.incident(p) if low[e] == p]
+            level = rank_l[p] + 0.5
+            covered: set[int] = set()
+            for e in sorted(ups, key=lambda e: -rank_l[high[e]]):
+                if e in covered:
+                    continue
+                wedge = [x for x in self.tracer.loop(e, level) if low[x] == p]  # its edges at p
+                covered.update(wedge)
+                # Start up the steepest edge of this loop's wedges at p.
+                start = max(wedge, key=lambda x: rank_l[high[x]])
+                yield p, self._climb(start, marks)
+
+    def _climb(self, start_edge: int, marks: dict[int, int]) -> int:
         """Follow an ascending path from an edge's upper end; the vertex its arc ends at."""
         e = start_edge
+        high, neighbours = self.high, self.neighbours
         while True:
             if e in marks:
                 return marks[e]
-            v = high_l[e]
-            _, _, e = max(neighbours[v])
-
-    for p in np.nonzero(is_min | is_saddle)[0].tolist():
-        ups = [e for e in incident(p) if low_l[e] == p]
-        level = rank_l[p] + 0.5
-        covered: set[int] = set()
-        for e in sorted(ups, key=lambda e: -rank_l[high_l[e]]):
-            if e in covered:
-                continue
-            wedge = [x for x in tracer.loop(e, level) if low_l[x] == p]  # its edges at p
-            covered.update(wedge)
-            # Start up the steepest edge of this loop's wedges at p.
-            start = max(wedge, key=lambda x: rank_l[high_l[x]])
-            graph.arcs.append((node(p), node(climb(start))))
-    for q in np.nonzero(is_max)[0].tolist():
-        node(q)
-    return graph, list(node_of)
+            _, _, e = max(neighbours[high[e]])
 
 
 class _ContourTracer:

@@ -14,79 +14,101 @@ answer is :func:`reeb_scad.sweep.solid.sweep_solid`.  Cost: O(n^3).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from reeb_scad.axes import plane_axes
+from reeb_scad.connectivity import UnionFind
 from reeb_scad.graph import RawGraph
 
 
 def naive_reeb(boxes: np.ndarray, axis: int = 2) -> RawGraph:
-    """Algorithm 1 of the paper on ``boxes`` (shape (n, 2, 3)) along ``axis``."""
-    plane_axes = [a for a in range(3) if a != axis]
+    """Algorithm 1 of the paper on ``boxes`` (shape (n, 2, 3)) along ``axis``.
+
+    Examples
+    --------
+    Two cubes stacked face to face: the blind spot makes them two pieces.
+
+    >>> boxes = np.array([[[0, 0, 0], [1, 1, 1]], [[0, 0, 1], [1, 1, 2]]], float)
+    >>> raw = naive_reeb(boxes)
+    >>> raw.heights, len(raw.arcs)
+    ([0.0, 1.0, 1.0, 2.0], 2)
+    """
+    plane = plane_axes(axis)
     lo = boxes[:, 0, :].tolist()
     hi = boxes[:, 1, :].tolist()
-    n = len(lo)
     heights = sorted({c[axis] for c in lo} | {c[axis] for c in hi})
     gaps = [b - a for a, b in zip(heights, heights[1:])]
     eps = min(gaps) / 2 if gaps else 0.5
-
     raw = RawGraph()
-
-    def vertex(component: list[int], y: float) -> int:
-        box = component[0]
-        point = [(lo[box][a] + hi[box][a]) / 2 for a in range(3)]
-        point[axis] = y
-        return raw.add_node(y, tuple(point))
-
-    def components(plane: float) -> list[list[int]]:
-        """Components of the boxes cut by the plane, testing every pair."""
-        cut = [i for i in range(n) if lo[i][axis] < plane < hi[i][axis]]
-        parent = {i: i for i in cut}
-
-        def find(i: int) -> int:
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
-
-        for k, i in enumerate(cut):
-            for j in cut[k + 1 :]:
-                if _collide(lo[i], hi[i], lo[j], hi[j], plane_axes):
-                    parent[find(i)] = find(j)
-        grouped: dict[int, list[int]] = {}
-        for i in cut:
-            grouped.setdefault(find(i), []).append(i)
-        return list(grouped.values())
-
     previous: dict[int, int] = {}  # the frontier: box -> vertex
     for y in heights:
-        frontier: dict[int, int] = {}
-        above, below = components(y + eps), components(y - eps)
-        below_of = {m: k for k, c in enumerate(below) for m in c}
-        above_of = {m: k for k, c in enumerate(above) for m in c}
-        for component in above:
-            sources = sorted({below_of[m] for m in component if m in below_of})
-            if not sources:
-                v = vertex(component, y)
-            elif len(sources) == 1:
-                v = previous[below[sources[0]][0]]
-            else:
-                v = vertex(component, y)
-                raw.arcs.extend((previous[below[s][0]], v) for s in sources)
-            for m in component:
-                frontier[m] = v
-        for component in below:
-            targets = sorted({above_of[m] for m in component if m in above_of})
-            if not targets:
-                v = vertex(component, y)
-                raw.arcs.append((previous[component[0]], v))
-            elif len(targets) > 1:
-                v = vertex(component, y)
-                raw.arcs.append((previous[component[0]], v))
-                for t in targets:
-                    for m in above[t]:
-                        frontier[m] = v
-        previous = frontier
+        above = _components(lo, hi, axis, plane, y + eps)
+        below = _components(lo, hi, axis, plane, y - eps)
+        previous = _link(raw, _Cut(lo, hi, axis, y), above, below, previous)
     return raw
+
+
+def _components(lo, hi, axis: int, plane, height: float) -> list[list[int]]:
+    """Components of the boxes cut by the plane at ``height``, testing every pair."""
+    cut = [i for i in range(len(lo)) if lo[i][axis] < height < hi[i][axis]]
+    sets = UnionFind()
+    for i in cut:
+        sets.find(i)
+    for k, i in enumerate(cut):
+        for j in cut[k + 1 :]:
+            if _collide(lo[i], hi[i], lo[j], hi[j], plane):
+                sets.union(j, i)
+    return sets.to_sets()
+
+
+@dataclass(frozen=True)
+class _Cut:
+    """The boxes and the height the components were cut at."""
+
+    lo: list
+    hi: list
+    axis: int
+    y: float
+
+    def vertex(self, raw: RawGraph, component: list[int]) -> int:
+        """A new graph vertex at this height, at the centre of the component's first box."""
+        box = component[0]
+        point = [(self.lo[box][a] + self.hi[box][a]) / 2 for a in range(3)]
+        point[self.axis] = self.y
+        return raw.add_node(self.y, tuple(point))
+
+
+def _link(raw: RawGraph, at: _Cut, above, below, previous: dict[int, int]) -> dict[int, int]:
+    """Vertices and arcs at one height from the components just above and just
+    below, linked through the boxes they share; the new frontier."""
+    frontier: dict[int, int] = {}
+    below_of = {m: k for k, c in enumerate(below) for m in c}
+    above_of = {m: k for k, c in enumerate(above) for m in c}
+    for component in above:
+        sources = sorted({below_of[m] for m in component if m in below_of})
+        if not sources:
+            v = at.vertex(raw, component)
+        elif len(sources) == 1:
+            v = previous[below[sources[0]][0]]
+        else:
+            v = at.vertex(raw, component)
+            raw.arcs.extend((previous[below[s][0]], v) for s in sources)
+        for m in component:
+            frontier[m] = v
+    for component in below:
+        targets = sorted({above_of[m] for m in component if m in above_of})
+        if not targets:
+            v = at.vertex(raw, component)
+            raw.arcs.append((previous[component[0]], v))
+        elif len(targets) > 1:
+            v = at.vertex(raw, component)
+            raw.arcs.append((previous[component[0]], v))
+            for t in targets:
+                for m in above[t]:
+                    frontier[m] = v
+    return frontier
 
 
 def _collide(lo_a, hi_a, lo_b, hi_b, plane_axes) -> bool:

@@ -10,7 +10,7 @@ its arc.
 Only the components an event touches are examined, and the smaller side
 pays; boxes that touch no other are not swept at all (one arc each).
 Contacts are found once (:mod:`reeb_scad.contacts`).  Every active box
-carries its component's label.  Components that meet at a level merge into
+carries its component's label.  Components that meet at a height merge into
 the largest, relabelling only the others.  When boxes end, searches start
 from their remaining neighbours, one step each in turn, merging where they
 meet; as soon as all but one have run out, those are the pieces split off,
@@ -20,14 +20,15 @@ and one above continues its arc."""
 
 from __future__ import annotations
 
-import gc
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from reeb_scad.connectivity import UnionFind
-from reeb_scad.contacts import adjacency, touching_pairs
+from reeb_scad.contacts import Contacts, adjacency, touching_pairs
+from reeb_scad.gcpause import paused_gc
 from reeb_scad.graph import RawGraph
+from reeb_scad.sweep.events import Events, add_lone_boxes
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
 
@@ -67,26 +68,34 @@ def sweep_solid(
     boxes: np.ndarray,
     axis: int = 2,
     *,
+    contacts: Contacts | None = None,
     trace: bool = False,
     trace_labels: bool = False,
     progress=None,
 ) -> SweepResult:
     """Sweep ``boxes`` (shape (n, 2, 3)) along ``axis``; see the module docstring.
 
-    ``trace`` records a :class:`Step` per critical height; ``trace_labels``
-    adds each box's component below and above (for drawings of small models).
-    ``progress(done, total)`` is called now and then on long sweeps.
+    ``contacts`` are :func:`~reeb_scad.contacts.touching_pairs` of the boxes,
+    when the caller has them already.  ``trace`` records a :class:`Step` per
+    critical height; ``trace_labels`` adds each box's component below and
+    above (for drawings of small models).  ``progress(done, total)`` is
+    called now and then on long sweeps.
+
+    Examples
+    --------
+    Two cubes stacked face to face are one arc:
+
+    >>> boxes = np.array([[[0, 0, 0], [1, 1, 1]], [[0, 0, 1], [1, 1, 2]]], float)
+    >>> result = sweep_solid(boxes)
+    >>> result.graph.heights.tolist(), result.graph.arcs.tolist()
+    ([0.0, 2.0], [[0, 1]])
     """
-    # The sweep makes millions of small objects and no reference cycles; the
-    # cyclic collector's full passes over them would make it superlinear.
-    paused = gc.isenabled()
-    gc.disable()
-    try:
+    with paused_gc():
         # Work on the boxes numbered by their bottoms: boxes that meet then
         # sit close in memory, which keeps large models in cache.
         perm = np.argsort(boxes[:, 0, axis], kind="stable")
         ordered = boxes[perm]
-        pairs, dims = touching_pairs(ordered)
+        pairs, dims = _contacts_in_order(ordered, perm, contacts)
         # A box that touches no other is a component from its bottom to its
         # top: a minimum, a maximum and one arc, made with numpy.  The others
         # are swept as a model of their own (all boxes when tracing, since
@@ -98,14 +107,33 @@ def sweep_solid(
         kept = np.flatnonzero(touched)
         number = np.cumsum(touched) - 1
         original = perm[kept].tolist()
-        result = _sweep(
-            ordered[kept], number[pairs], dims, axis, trace, trace_labels, progress, original
-        )
+        sweep = _Sweep(ordered[kept], number[pairs], dims, axis, original)
+        result = sweep.run(trace, trace_labels, progress)
         add_lone_boxes(result.graph, ordered[~touched], axis)
         return _renumbered(result, original)
-    finally:
-        if paused:
-            gc.enable()
+
+
+def _contacts_in_order(
+    ordered: np.ndarray, perm: np.ndarray, contacts: Contacts | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The contacts of the boxes ``ordered`` (the caller's ``boxes[perm]``).
+
+    Contacts given in the caller's numbering are renumbered; the edge and
+    corner contacts, whose order is the order of the warnings, are sorted.
+    """
+    if contacts is None:
+        return touching_pairs(ordered)
+    rank = np.empty(len(perm), np.int64)
+    rank[perm] = np.arange(len(perm))
+    pairs = np.sort(rank[contacts.pairs], axis=1)
+    thin = contacts.dims < 2
+    if thin.any():
+        order = np.flatnonzero(thin)
+        order = order[np.lexsort((pairs[order, 1], pairs[order, 0]))]
+        pairs = np.concatenate([pairs[~thin], pairs[order]])
+        dims = np.concatenate([contacts.dims[~thin], contacts.dims[order]])
+        return pairs, dims
+    return pairs, contacts.dims
 
 
 def _renumbered(result: SweepResult, original: list[int]) -> SweepResult:
@@ -123,87 +151,139 @@ def _renumbered(result: SweepResult, original: list[int]) -> SweepResult:
     return result
 
 
-def add_lone_boxes(raw: RawGraph, boxes: np.ndarray, axis: int) -> None:
-    """A minimum, a maximum and the arc between them for each of ``boxes``."""
-    count, first = len(boxes), len(raw.heights)
-    heights = np.concatenate([boxes[:, 0, axis], boxes[:, 1, axis]])
-    points = np.tile((boxes[:, 0, :] + boxes[:, 1, :]) / 2, (2, 1))
-    points[:, axis] = heights
-    bottom = first + np.arange(count)
-    raw.heights = np.concatenate([np.asarray(raw.heights, np.float64), heights])
-    raw.points = np.concatenate([np.asarray(raw.points, np.float64).reshape(-1, 3), points])
-    arcs = np.asarray(raw.arcs, np.int64).reshape(-1, 2)
-    raw.arcs = np.concatenate([arcs, np.stack([bottom, bottom + count], axis=1)])
+class _Nodes:
+    """The nodes made so far: the box each one's point is taken from, and its height."""
+
+    def __init__(self) -> None:
+        self.box: list[int] = []
+        self.height: list[float] = []
+
+    def add(self, box: int, height: float) -> int:
+        self.box.append(box)
+        self.height.append(height)
+        return len(self.box) - 1
+
+    def into(self, raw: RawGraph, centre: np.ndarray, axis: int) -> None:
+        """The nodes as arrays in ``raw``: millions of tuples would cost seconds."""
+        heights = np.asarray(self.height, np.float64)
+        points = centre[np.asarray(self.box, np.int64)].reshape(-1, 3)
+        points[:, axis] = heights
+        raw.heights, raw.points = heights, points
 
 
-def _sweep(
-    boxes, pairs, dims, axis, trace, trace_labels, progress, original: list[int]
-) -> SweepResult:
-    n = len(boxes)
-    indptr, neighbours = adjacency(n, pairs[dims >= 2])
-    ptr, nb = indptr.tolist(), neighbours.tolist()
-    low, high = boxes[:, 0, axis], boxes[:, 1, axis]
-    levels = np.unique(np.concatenate([low, high]))
-    start_level = np.searchsorted(levels, low)
-    end_level = np.searchsorted(levels, high)
-    start_order, start_bounds = by_level(start_level, len(levels))
-    end_order, end_bounds = by_level(end_level, len(levels))
-    weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, levels)
-    centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
-    heights = levels.tolist()
+@dataclass
+class _Group:
+    """A level component at one height: the components below it touches (their
+    labels), the boxes that start in it, the label it keeps, the boxes it loses."""
 
-    raw = RawGraph()
-    state = _State(n, ptr, nb)
-    label, active, size, arc_from = state.label, state.active, state.size, state.arc_from
-    starting = bytearray(n)
-    found_weak: list[WeakContact] = []
-    open_slab_queries: list[tuple[int, int, int, int]] = []
-    steps: list[Step] = []
+    labels: list[int]
+    new_boxes: list[int]
+    host: int = -1
+    ended: list[int] = field(default_factory=list)
 
-    node_box: list[int] = []  # the box each node's point is taken from
-    node_height: list[float] = []
 
-    def node_at(box: int, height: float) -> int:
-        node_box.append(box)
-        node_height.append(height)
-        return len(node_box) - 1
+class _Sweep:
+    """One sweep over the critical heights of boxes that each touch another."""
 
-    at_level = weak.at_level
-    for level, height in enumerate(heights):
-        if progress is not None and level % PROGRESS_EVERY == 0:
-            progress(level, len(heights))
-        s0, s1, e0, e1 = (
-            start_bounds[level],
-            start_bounds[level + 1],
-            end_bounds[level],
-            end_bounds[level + 1],
-        )
-        if s1 - s0 + e1 - e0 == 1 and not trace and level not in at_level:
-            # One box begins or ends here: the common case away from ties.
-            if s1 > s0:
-                _single_start(state, start_order[s0], height, node_at, raw.arcs)
-            else:
-                _single_end(state, end_order[e0], height, node_at, raw.arcs)
-            if open_slab_queries or level in weak.slab_start:
-                open_slab_queries = _check_slabs(
-                    open_slab_queries, weak, level, heights, label, found_weak
-                )
-            continue
-        starts = start_order[s0:s1]
-        ends = end_order[e0:e1]
+    def __init__(self, boxes, pairs, dims, axis: int, original: list[int]) -> None:
+        indptr, neighbours = adjacency(len(boxes), pairs[dims >= 2])
+        self.state = _State(len(boxes), indptr.tolist(), neighbours.tolist())
+        self.events = Events.of(boxes, axis)
+        self.weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, self.events)
+        self.centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
+        self.axis = axis
+        self.original = original
+        self.nodes = _Nodes()
+        self.arcs: list[tuple[int, int]] = []
+        self.found_weak: list[WeakContact] = []
+        self.starting = bytearray(len(boxes))
+
+    def run(self, trace: bool, trace_labels: bool, progress) -> SweepResult:
+        events, state, nodes, arcs, weak = self.events, self.state, self.nodes, self.arcs, self.weak
+        heights = events.heights
+        steps: list[Step] = []
+        open_slabs: list[tuple[int, int, int, int]] = []
+        for k, height in enumerate(heights):
+            if progress is not None and k % PROGRESS_EVERY == 0:
+                progress(k, len(heights))
+            if events.changes(k) == 1 and not trace and k not in weak.at_height:
+                # One box begins or ends here: the common case away from ties.
+                starts = events.starts(k)
+                if starts:
+                    _single_start(state, starts[0], height, nodes.add, arcs)
+                else:
+                    _single_end(state, events.ends(k)[0], height, nodes.add, arcs)
+                if open_slabs or k in weak.slab_start:
+                    open_slabs = self._check_slabs(open_slabs, k)
+                continue
+            step = self._event(k, height, trace, trace_labels)
+            if step is not None:
+                steps.append(step)
+            open_slabs = self._check_slabs(open_slabs, k)
+        raw = RawGraph()
+        nodes.into(raw, self.centre, self.axis)
+        raw.arcs = np.asarray(arcs, np.int64).reshape(-1, 2)
+        return SweepResult(raw, self.found_weak, steps)
+
+    def _event(self, k: int, height: float, trace: bool, trace_labels: bool) -> Step | None:
+        """Several boxes start or end at the ``k``-th height (or a trace is kept)."""
+        state = self.state
+        starts, ends = self.events.starts(k), self.events.ends(k)
+        step = None
         if trace:
             step = Step(height, state.components, 0, starts, ends, [])
             if trace_labels:
                 step.labels_below = state.labels()
-            steps.append(step)
+        groups = self._merged_groups(k, height, starts, ends)
+        for box in ends:
+            state.active[box] = 0
+        for box in starts:
+            state.active[box] = 1
+            self.starting[box] = 0
+        for group in groups:
+            self._settle(group, height, step)
+        if step is not None:
+            step.above = state.components
+            if trace_labels:
+                step.labels_above = state.labels()
+        return step
+
+    def _merged_groups(self, k: int, height: float, starts, ends) -> list[_Group]:
+        """The level components at a height, each merged into its largest
+        component below (the others relabelled), with the boxes it loses."""
+        state = self.state
+        label, size = state.label, state.size
+        groups, witness = self._level_groups(k, height, starts, ends)
+        ended_of: dict[int, list[int]] = {}
+        for box in ends:
+            ended_of.setdefault(label[box], []).append(box)
+        for group in groups:
+            labels = group.labels
+            host = max(labels, key=size.__getitem__) if labels else state.new_label(0)
+            for other in labels:
+                if other != host:
+                    state.relabel(witness[other], other, host)
+            for box in group.new_boxes:
+                label[box] = host
+            size[host] += len(group.new_boxes)
+            group.host = host
+            group.ended = [b for lab in labels for b in ended_of.get(lab, ())]
+        return groups
+
+    def _level_groups(self, k: int, height: float, starts, ends):
+        """Level components: touched labels and starting boxes, joined through the
+        starting boxes' contacts; and a box of each touched label.
+
+        Keys are labels (>= 0) and starting boxes (``-1 - box``).  Edge and
+        corner contacts at this height whose boxes stay apart are recorded.
+        """
+        state, starting = self.state, self.starting
+        label, active, ptr, nb = state.label, state.active, state.ptr, state.nb
         for box in starts:
             starting[box] = 1
-
-        # Level components: touched labels and starting boxes, joined through
-        # the starting boxes' contacts (keys: label >= 0, or -1 - box).
         keys = UnionFind()
-        find, parent = keys.find, keys.parent
-        witness: dict[int, int] = {}  # a box of each touched label
+        find, union = keys.find, keys.union
+        witness: dict[int, int] = {}
         for box in ends:
             find(label[box])
             witness.setdefault(label[box], box)
@@ -217,77 +297,57 @@ def _sweep(
                     key = -1 - other
                 else:
                     continue
-                root = find(key)
-                if root != own:
-                    parent[root] = own
-        for first, second, dim in weak.at_level.get(level, ()):
+                union(own, key)
+        for first, second, dim in self.weak.at_height.get(k, ()):
             a = find(label[first]) if active[first] else find(-1 - first)
             b = find(label[second]) if active[second] else find(-1 - second)
             if a != b:
-                found_weak.append(WeakContact(first, second, dim, height))
+                self.found_weak.append(WeakContact(first, second, dim, height))
+        groups = [
+            _Group([key for key in members if key >= 0], [-1 - key for key in members if key < 0])
+            for members in keys.to_sets()
+        ]
+        return groups, witness
 
-        groups: dict[int, tuple[list[int], list[int]]] = {}
-        for key in list(parent):
-            labels, new_boxes = groups.setdefault(find(key), ([], []))
-            if key >= 0:
-                labels.append(key)
+    def _settle(self, group: _Group, height: float, step: Step | None) -> None:
+        """Split what lost boxes; make a node wherever the group is not regular."""
+        state = self.state
+        host, ended = group.host, group.ended
+        above = [host]
+        if ended:
+            state.size[host] -= len(ended)
+            for box in ended:
+                state.label[box] = -1
+            if state.size[host] == 0:
+                above = []
+                state.components -= 1
             else:
-                new_boxes.append(-1 - key)
-        ended_of: dict[int, list[int]] = {}
-        for box in ends:
-            ended_of.setdefault(label[box], []).append(box)
+                above = state.split(ended, host)
+        if len(group.labels) == 1 and len(above) == 1:
+            return  # regular: the arc goes on
+        node = self.nodes.add(min(ended + group.new_boxes, key=self.original.__getitem__), height)
+        self.arcs.extend((state.arc_from[lab], node) for lab in group.labels)
+        for lab in above:
+            state.arc_from[lab] = node
+        if step is not None:
+            step.nodes.append((len(group.labels), len(above)))
 
-        # Merge each group into its largest component (others are relabelled).
-        merged = []
-        for labels, new_boxes in groups.values():
-            host = max(labels, key=size.__getitem__) if labels else state.new_label(0)
-            for other in labels:
-                if other != host:
-                    state.relabel(witness[other], other, host)
-            for box in new_boxes:
-                label[box] = host
-            size[host] += len(new_boxes)
-            ended = [b for lab in labels for b in ended_of.get(lab, ())]
-            merged.append((labels, new_boxes, host, ended))
-        for box in ends:
-            active[box] = 0
-        for box in starts:
-            active[box] = 1
-            starting[box] = 0
-
-        # Split what lost boxes; make a node wherever the group is not regular.
-        for labels, new_boxes, host, ended in merged:
-            above = [host]
-            if ended:
-                size[host] -= len(ended)
-                for box in ended:
-                    label[box] = -1
-                if size[host] == 0:
-                    above = []
-                    state.components -= 1
-                else:
-                    above = state.split(ended, host)
-            if len(labels) == 1 and len(above) == 1:
-                continue  # regular: the arc goes on
-            node = node_at(min(ended + new_boxes, key=original.__getitem__), height)
-            raw.arcs.extend((arc_from[lab], node) for lab in labels)
-            for lab in above:
-                arc_from[lab] = node
-            if trace:
-                step.nodes.append((len(labels), len(above)))
-        if trace:
-            step.above = state.components
-            if trace_labels:
-                step.labels_above = state.labels()
-
-        open_slab_queries = _check_slabs(open_slab_queries, weak, level, heights, label, found_weak)
-    # Nodes and arcs as arrays: millions of tuples would cost seconds.
-    node_height = np.asarray(node_height, np.float64)
-    points = centre[np.asarray(node_box, np.int64)].reshape(-1, 3)
-    points[:, axis] = node_height
-    raw.heights, raw.points = node_height, points
-    raw.arcs = np.asarray(raw.arcs, np.int64).reshape(-1, 2)
-    return SweepResult(raw, found_weak, steps)
+    def _check_slabs(self, queries, k: int):
+        """Edge and corner contacts along a run of slabs: apart in the slab above
+        the ``k``-th height?  The queries still open after it."""
+        queries = queries + self.weak.slab_start.get(k, [])
+        heights = self.events.heights
+        if not queries or k + 1 >= len(heights):
+            return queries
+        label = self.state.label
+        still_open = []
+        for first, second, dim, last in queries:
+            if label[first] != label[second]:
+                middle = (heights[k] + heights[k + 1]) / 2
+                self.found_weak.append(WeakContact(first, second, dim, middle))
+            elif last > k + 1:
+                still_open.append((first, second, dim, last))
+        return still_open
 
 
 def _single_start(state: _State, box: int, height: float, node_at, arcs) -> None:
@@ -334,20 +394,6 @@ def _single_end(state: _State, box: int, height: float, node_at, arcs) -> None:
         arcs.append((arc_from[host], node))
         for lab in above:
             arc_from[lab] = node
-
-
-def _check_slabs(queries, weak, level, heights, label, found):
-    """Edge and corner contacts along a run of slabs: apart in the slab above ``level``?"""
-    queries = queries + weak.slab_start.get(level, [])
-    if not queries or level + 1 >= len(heights):
-        return queries
-    still_open = []
-    for first, second, dim, last_level in queries:
-        if label[first] != label[second]:
-            found.append(WeakContact(first, second, dim, (heights[level] + heights[level + 1]) / 2))
-        elif last_level > level + 1:
-            still_open.append((first, second, dim, last_level))
-    return still_open
 
 
 class _State:
@@ -399,40 +445,63 @@ class _State:
         Which search owns a box is kept in per-box lists stamped with a
         generation number, so nothing needs clearing between calls.
         """
-        label, active, ptr, nb = self.label, self.active, self.ptr, self.nb
-        stamp, owner = self.stamp, self.owner
         self.generation += 1
+        seeds = self._seeds(ended)
+        if len(seeds) <= 1:
+            return [host]
+        # Seeds that touch each other are one search from the start; in dense
+        # models this alone usually settles that nothing split.
+        groups = _touching_groups(seeds, self.ptr, self.nb)
+        if len(groups) == 1:
+            return [host]
+        race = _Race(self, groups)
+        race.run()
+        return [host] + [self._relabel_piece(piece, host) for piece in race.pieces()]
+
+    def _seeds(self, ended: list[int]) -> list[int]:
+        """The active neighbours of the ended boxes, each stamped as reached."""
+        active, ptr, nb, stamp, owner = self.active, self.ptr, self.nb, self.stamp, self.owner
         gen = self.generation
-        seeds = []
+        seeds: list[int] = []
         for b in ended:
             for o in nb[ptr[b] : ptr[b + 1]]:
                 if active[o] and stamp[o] != gen:
                     stamp[o] = gen
                     owner[o] = len(seeds)
                     seeds.append(o)
-        if len(seeds) <= 1:
-            return [host]
-        # Seeds that touch each other are one search from the start; in dense
-        # models this alone usually settles that nothing split.
-        groups = _touching_groups(seeds, ptr, nb)
-        if len(groups) == 1:
-            return [host]
-        # One search per group, one step each in turn.
-        count = len(groups)
+        return seeds
+
+    def _relabel_piece(self, piece: list[int], host: int) -> int:
+        """A piece split off ``host`` gets a label of its own; the label."""
+        new = self.new_label(len(piece))
+        label = self.label
+        for box in piece:
+            label[box] = new
+        self.size[host] -= len(piece)
+        return new
+
+
+class _Race:
+    """Searches from groups of seeds, one step each in turn, merging where they
+    meet, until at most one merged search is still running."""
+
+    def __init__(self, state: _State, groups: list[list[int]]) -> None:
+        self.state = state
+        self.groups = groups
+        owner = state.owner
         for g, group in enumerate(groups):
             for box in group:
                 owner[box] = g
-        parent = list(range(count))
-        running = dict.fromkeys(range(count), 1)  # root -> its searches still running
+        self.merged = UnionFind()
+        self.running = dict.fromkeys(range(len(groups)), 1)  # root -> its searches running
+        self.queues = [group[:] for group in groups]
 
-        def root(i: int) -> int:
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
-
-        queues = [group[:] for group in groups]
-        order = list(range(count))
+    def run(self) -> None:
+        state, groups, queues, running = self.state, self.groups, self.queues, self.running
+        active, ptr, nb = state.active, state.ptr, state.nb
+        stamp, owner, gen = state.stamp, state.owner, state.generation
+        root, union = self.merged.find, self.merged.union
+        order = list(range(len(groups)))
         while len(running) > 1:
             for g in order:
                 queue = queues[g]
@@ -448,7 +517,7 @@ class _State:
                     elif owner[other] != g:
                         b = root(owner[other])
                         if a != b:
-                            parent[b] = a
+                            union(a, b)
                             running[a] = running.pop(a) + running.pop(b)
                 if not queue:
                     r = root(g)
@@ -458,22 +527,20 @@ class _State:
                 if len(running) <= 1:
                     break
             order = [g for g in order if queues[g]]
+
+    def pieces(self) -> list[list[int]]:
+        """The whole pieces split off, smallest first; the largest keeps the host
+        label when no search is left running."""
+        root = self.merged.find
         pieces: dict[int, list[int]] = {}
-        for g in range(count):
+        for g, group in enumerate(self.groups):
             r = root(g)
-            if r not in running:
-                pieces.setdefault(r, []).extend(groups[g])
+            if r not in self.running:
+                pieces.setdefault(r, []).extend(group)
         done = sorted(pieces.values(), key=len)
-        if not running:
+        if not self.running:
             done.pop()  # the largest whole piece keeps the host label
-        labels = [host]
-        for piece in done:
-            new = self.new_label(len(piece))
-            for box in piece:
-                label[box] = new
-            self.size[host] -= len(piece)
-            labels.append(new)
-        return labels
+        return done
 
 
 def _touching_groups(seeds: list[int], ptr: list[int], nb: list[int]) -> list[list[int]]:
@@ -494,33 +561,28 @@ def _touching_groups(seeds: list[int], ptr: list[int], nb: list[int]) -> list[li
     return groups
 
 
-def by_level(level_of_box: np.ndarray, count: int) -> tuple[list[int], list[int]]:
-    """Boxes ordered by level index (box order within a level), and each level's bounds."""
-    order = np.argsort(level_of_box, kind="stable")
-    bounds = np.searchsorted(level_of_box[order], np.arange(count + 1))
-    return order.tolist(), bounds.tolist()
-
-
 @dataclass
 class _WeakQueries:
-    at_level: dict[int, list[tuple[int, int, int]]]
+    """Where to check each edge or corner contact: at the index of the one height
+    where the two boxes meet, or along the run of slabs from the first index."""
+
+    at_height: dict[int, list[tuple[int, int, int]]]
     slab_start: dict[int, list[tuple[int, int, int, int]]]
 
 
-def _weak_queries(pairs, dims, boxes, axis, levels) -> _WeakQueries:
-    """Where to check each edge or corner contact: one level, or a run of slabs."""
-    at_level: dict[int, list[tuple[int, int, int]]] = {}
+def _weak_queries(pairs, dims, boxes, axis: int, events: Events) -> _WeakQueries:
+    """The queries of the edge and corner contacts ``pairs``, of dimensions ``dims``."""
+    at_height: dict[int, list[tuple[int, int, int]]] = {}
     slab_start: dict[int, list[tuple[int, int, int, int]]] = {}
     if len(pairs):
+        heights = np.asarray(events.heights)
         bottom = np.maximum(boxes[pairs[:, 0], 0, axis], boxes[pairs[:, 1], 0, axis])
         top = np.minimum(boxes[pairs[:, 0], 1, axis], boxes[pairs[:, 1], 1, axis])
-        first_level = np.searchsorted(levels, bottom)
-        last_level = np.searchsorted(levels, top)
-        for (a, b), dim, f, t in zip(
-            pairs.tolist(), dims.tolist(), first_level.tolist(), last_level.tolist()
-        ):
+        first = np.searchsorted(heights, bottom).tolist()
+        last = np.searchsorted(heights, top).tolist()
+        for (a, b), dim, f, t in zip(pairs.tolist(), dims.tolist(), first, last):
             if f == t:
-                at_level.setdefault(f, []).append((a, b, dim))
+                at_height.setdefault(f, []).append((a, b, dim))
             else:
                 slab_start.setdefault(f, []).append((a, b, dim, t))
-    return _WeakQueries(at_level, slab_start)
+    return _WeakQueries(at_height, slab_start)

@@ -11,7 +11,7 @@ loops, as the semantics ask.  The window's edge lies on no coordinate of a
 rectangle touching it, so chains cross it, never run along it.
 
 The faces at t (cells covered on one side only) and the walls meeting them
-are joined into level components as :mod:`reeb_scad.sweep.fans` says; each
+are joined into level components as :mod:`reeb_scad.sweep.surface.fans` says; each
 chain belongs to one.
 """
 
@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from reeb_scad.connectivity import label_components
-from reeb_scad.sweep.fans import ABOVE_SLOT, BELOW_SLOT, FAN_TABLE, E, N, S, W
+from reeb_scad.sweep.surface.fans import ABOVE_SLOT, BELOW_SLOT, FAN_TABLE, E, N, S, W
 
 
 @dataclass
@@ -135,9 +135,68 @@ def _ranks(values: np.ndarray, group: np.ndarray, count: int):
     return v[new], first, uid - first[group]
 
 
+@dataclass
+class _Grid:
+    """An atlas' grid: the distinct coordinates of each window (``xs[x_first[k]:
+    x_first[k + 1]]`` for window k, likewise y), and each window's block of rows.
+
+    Window k has ``nx[k]`` by ``ny[k]`` cells, padded by one on every side, in
+    rows ``row0[k]`` to ``row0[k] + nx[k] + 1``; the atlas is ``rows`` by ``cols``.
+    """
+
+    xs: np.ndarray
+    ys: np.ndarray
+    x_first: np.ndarray
+    y_first: np.ndarray
+    row0: np.ndarray
+    nx: np.ndarray
+    ny: np.ndarray
+    rows: int
+    cols: int
+
+    def block_of(self, row: np.ndarray) -> np.ndarray:
+        """The window whose block holds each atlas row."""
+        return np.searchsorted(self.row0, row, side="right") - 1
+
+
+@dataclass
+class _Walls:
+    """A layer's walls inside the windows: window, start vertex (row, column),
+    direction of travel (an index of ``_STEP``) and slot id."""
+
+    block: np.ndarray
+    row: np.ndarray
+    col: np.ndarray
+    direction: np.ndarray
+    slot: np.ndarray
+
+
 def _atlas(rects, side, owner, lo, hi, base: int):
     """The levels of windows numbered as ``owner`` says, labels from ``base`` on;
     and the next free label."""
+    grid, cells = _grid(rects, owner, lo, hi)
+    up = side.astype(bool)
+    i0, i1, j0, j1 = cells
+    below = _cover(i0[~up], i1[~up], j0[~up], j1[~up], grid.rows, grid.cols)
+    above = _cover(i0[up], i1[up], j0[up], j1[up], grid.rows, grid.cols)
+    ids, labels = _label_slots(grid, below, above, base)
+
+    def label_of(slot_ids: np.ndarray) -> np.ndarray:
+        return labels[np.searchsorted(ids, slot_ids)]
+
+    levels = [WindowLevel() for _ in range(len(lo))]
+    _add_faces(grid, below, above, label_of, levels)
+    cells_count = grid.rows * grid.cols
+    geometry = _Geometry.of(grid)
+    for layer, cover in ((0, below), (1, above)):
+        o_v = cells_count * (1 + 2 * layer)  # the layer's vertical wall slots
+        walls = _walls(cover, grid, o_v, o_v + cells_count)
+        _trace(layer, walls, label_of(walls.slot).tolist(), geometry, levels)
+    return levels, (int(labels.max()) + 1 if len(labels) else base)
+
+
+def _grid(rects, owner, lo, hi) -> tuple[_Grid, tuple[np.ndarray, ...]]:
+    """The atlas' grid, and each rectangle's padded cell ranges (i0, i1, j0, j1)."""
     count = len(lo)
     blocks = np.arange(count)
     group = np.concatenate([np.repeat(owner, 2), blocks, blocks])
@@ -149,28 +208,30 @@ def _atlas(rects, side, owner, lo, hi, base: int):
     )
     nx, ny = np.diff(x_first) - 1, np.diff(y_first) - 1  # cells per block
     row0 = np.r_[0, np.cumsum(nx + 2)[:-1]]
-    rows, cols = int((nx + 2).sum()), int(ny.max()) + 2
-
+    grid = _Grid(xs, ys, x_first, y_first, row0, nx, ny, int((nx + 2).sum()), int(ny.max()) + 2)
     m = len(rects)
     xr, yr = x_rank[: 2 * m].reshape(m, 2), y_rank[: 2 * m].reshape(m, 2)
-    i0, i1 = row0[owner] + xr[:, 0] + 1, row0[owner] + xr[:, 1] + 1
-    j0, j1 = yr[:, 0] + 1, yr[:, 1] + 1
-    up = side.astype(bool)
-    a = _cover(i0[~up], i1[~up], j0[~up], j1[~up], rows, cols)
-    b = _cover(i0[up], i1[up], j0[up], j1[up], rows, cols)
+    cells = (row0[owner] + xr[:, 0] + 1, row0[owner] + xr[:, 1] + 1, yr[:, 0] + 1, yr[:, 1] + 1)
+    return grid, cells
 
-    code_a = a[:-1, :-1] | a[1:, :-1] << 1 | a[1:, 1:] << 2 | a[:-1, 1:] << 3
-    code_b = b[:-1, :-1] | b[1:, :-1] << 1 | b[1:, 1:] << 2 | b[:-1, 1:] << 3
+
+def _label_slots(grid: _Grid, below: np.ndarray, above: np.ndarray, base: int):
+    """Level components of the faces and walls met at the vertices that change.
+
+    Slots: padded cells, then walls on lines of constant x and of constant y,
+    below t and above t.  Vertex (r, c) lies between cell rows r and r + 1
+    and cell columns c and c + 1; the wall up from it is vertical (r, c + 1),
+    the wall east of it horizontal (r + 1, c).  Returns the slot ids met
+    (sorted) and their component labels, from ``base`` on.
+    """
+    rows, cols = grid.rows, grid.cols
+    code_a = below[:-1, :-1] | below[1:, :-1] << 1 | below[1:, 1:] << 2 | below[:-1, 1:] << 3
+    code_b = above[:-1, :-1] | above[1:, :-1] << 1 | above[1:, 1:] << 2 | above[:-1, 1:] << 3
     busy = (code_a != code_b) | ((code_a != 0) & (code_a != 15))
     vr, vc = np.nonzero(busy)
     codes = code_a[vr, vc] | code_b[vr, vc] << 4
-    v_block = np.searchsorted(row0, vr, side="right") - 1
-    vi = vr - row0[v_block]
-
-    # Slots: padded cells, then walls on lines of constant x and of constant y,
-    # below t and above t.  Vertex (r, c) lies between cell rows r and r + 1
-    # and cell columns c and c + 1; the wall up from it is vertical (r, c + 1),
-    # the wall east of it horizontal (r + 1, c).
+    v_block = grid.block_of(vr)
+    vi = vr - grid.row0[v_block]
     o_vb = rows * cols
     o_hb, o_va, o_ha = o_vb + rows * cols, o_vb + 2 * rows * cols, o_vb + 3 * rows * cols
     total = o_vb + 4 * rows * cols
@@ -187,24 +248,24 @@ def _atlas(rects, side, owner, lo, hi, base: int):
         slots[:, first + 3] = o_h + here  # W
     fans = FAN_TABLE[codes].astype(np.int64)
     # Walls along a window's edge are the padding's, not the surface's.
-    on_x = (vi == 0) | (vi == nx[v_block])
-    on_y = (vc == 0) | (vc == ny[v_block])
+    on_x = (vi == 0) | (vi == grid.nx[v_block])
+    on_y = (vc == 0) | (vc == grid.ny[v_block])
     fans[np.ix_(on_x, [slot[h] for slot in (BELOW_SLOT, ABOVE_SLOT) for h in (S, N)])] = -1
     fans[np.ix_(on_y, [slot[h] for slot in (BELOW_SLOT, ABOVE_SLOT) for h in (E, W)])] = -1
     keep = fans >= 0
     joints = total + 12 * np.arange(len(vr))[:, None] + fans
     pairs = np.stack([slots[keep], joints[keep]], axis=1)
     ids, inverse = np.unique(pairs, return_inverse=True)
-    labels = label_components(len(ids), inverse.reshape(-1, 2)) + base
+    return ids, label_components(len(ids), inverse.reshape(-1, 2)) + base
 
-    def label_of(slot_ids: np.ndarray) -> np.ndarray:
-        return labels[np.searchsorted(ids, slot_ids)]
 
-    levels = [WindowLevel() for _ in range(count)]
-    fp, fc = np.nonzero(a != b)
-    faced, first = np.unique(label_of(fp * cols + fc), return_index=True)
+def _add_faces(grid: _Grid, below, above, label_of, levels: list[WindowLevel]) -> None:
+    """The level components with a face at t, each with one face's centre."""
+    fp, fc = np.nonzero(below != above)
+    faced, first = np.unique(label_of(fp * grid.cols + fc), return_index=True)
     fp, fc = fp[first], fc[first]  # one face of each faced component
-    f_block = np.searchsorted(row0, fp, side="right") - 1
+    f_block = grid.block_of(fp)
+    xs, ys, x_first, y_first, row0 = grid.xs, grid.ys, grid.x_first, grid.y_first, grid.row0
     fx = xs[x_first[f_block] + fp - row0[f_block] - 1]
     fx1 = xs[x_first[f_block] + fp - row0[f_block]]
     fy, fy1 = ys[y_first[f_block] + fc - 1], ys[y_first[f_block] + fc]
@@ -217,20 +278,30 @@ def _atlas(rects, side, owner, lo, hi, base: int):
         levels[k].faced.add(comp)
         levels[k].points[comp] = (x, y)
 
-    geometry = (
-        xs.tolist(),
-        ys.tolist(),
-        x_first.tolist(),
-        y_first.tolist(),
-        row0.tolist(),
-        nx.tolist(),
-        ny.tolist(),
-    )
-    for side, cover, o_v, o_h in ((0, a, o_vb, o_hb), (1, b, o_va, o_ha)):
-        walls = _walls(cover, row0, nx, ny, cols, o_v, o_h)
-        comps = label_of(walls[4]).tolist()
-        _trace(side, walls, comps, geometry, levels)
-    return levels, (int(labels.max()) + 1 if len(labels) else base)
+
+@dataclass
+class _Geometry:
+    """The grid as lists, for tracing chains one wall at a time."""
+
+    xs: list[float]
+    ys: list[float]
+    x_first: list[int]
+    y_first: list[int]
+    row0: list[int]
+    nx: list[int]
+    ny: list[int]
+
+    @classmethod
+    def of(cls, grid: _Grid) -> _Geometry:
+        return cls(
+            grid.xs.tolist(),
+            grid.ys.tolist(),
+            grid.x_first.tolist(),
+            grid.y_first.tolist(),
+            grid.row0.tolist(),
+            grid.nx.tolist(),
+            grid.ny.tolist(),
+        )
 
 
 def _cover(i0, i1, j0, j1, rows: int, cols: int) -> np.ndarray:
@@ -243,12 +314,13 @@ def _cover(i0, i1, j0, j1, rows: int, cols: int) -> np.ndarray:
     return (diff.cumsum(0).cumsum(1)[:rows, :cols] > 0).astype(np.uint8)
 
 
-def _walls(cover, row0, nx, ny, cols: int, o_v: int, o_h: int):
-    """A layer's walls inside the windows: block, start vertex, direction, slot id."""
+def _walls(cover, grid: _Grid, o_v: int, o_h: int) -> _Walls:
+    """A layer's walls inside the windows (``o_v``, ``o_h``: its slot offsets)."""
+    row0, nx, ny, cols = grid.row0, grid.nx, grid.ny, grid.cols
     # Vertical walls on line r, cell column c: west cell (r, c), east (r + 1, c);
     # only lines 1 .. nx - 1 of a block are inside its window.
     vr, vc = np.nonzero(cover[:-1] != cover[1:])
-    v_block = np.searchsorted(row0, vr, side="right") - 1
+    v_block = grid.block_of(vr)
     i = vr - row0[v_block]
     keep = (i >= 1) & (i < nx[v_block])
     vr, vc, v_block = vr[keep], vc[keep], v_block[keep]
@@ -258,14 +330,14 @@ def _walls(cover, row0, nx, ny, cols: int, o_v: int, o_h: int):
     v_slot = o_v + vr * cols + vc
     # Horizontal walls on line c, cell row p: south cell (p, c), north (p, c + 1).
     hp, hc = np.nonzero(cover[:, :-1] != cover[:, 1:])
-    h_block = np.searchsorted(row0, hp, side="right") - 1
+    h_block = grid.block_of(hp)
     keep = (hc >= 1) & (hc < ny[h_block])
     hp, hc, h_block = hp[keep], hc[keep], h_block[keep]
     east = cover[hp, hc + 1] == 1  # covered on the north: going east
     h_start_r = np.where(east, hp - 1, hp)
     h_dir = np.where(east, 0, 2)
     h_slot = o_h + hp * cols + hc
-    return (
+    return _Walls(
         np.concatenate([v_block, h_block]),
         np.concatenate([vr, h_start_r]),
         np.concatenate([v_start_c, hc]),
@@ -274,10 +346,12 @@ def _walls(cover, row0, nx, ny, cols: int, o_v: int, o_h: int):
     )
 
 
-def _trace(side: int, walls, comps: list, geometry, levels: list) -> None:
+def _trace(side: int, walls: _Walls, comps: list, geometry: _Geometry, levels: list) -> None:
     """The walls of one layer joined into chains (left turns first at a pinch)."""
-    xs, ys, x_first, y_first, row0, nx, ny = geometry
-    block, rs, cs, dirs = (w.tolist() for w in walls[:4])
+    xs, ys, x_first, y_first = geometry.xs, geometry.ys, geometry.x_first, geometry.y_first
+    row0, nx, ny = geometry.row0, geometry.nx, geometry.ny
+    block, rs, cs = walls.block.tolist(), walls.row.tolist(), walls.col.tolist()
+    dirs = walls.direction.tolist()
     out: dict[tuple[int, int], dict[int, int]] = {}  # vertex -> direction -> wall
     for w, (r, c, d) in enumerate(zip(rs, cs, dirs)):
         out.setdefault((r, c), {})[d] = w

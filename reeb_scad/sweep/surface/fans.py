@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from reeb_scad.connectivity import UnionFind
+
 
 def edge_pairs(inside: tuple[bool, bool, bool, bool]) -> list[tuple[int, int]]:
     """The faces joined at an edge, given its four cells in cyclic order.
@@ -66,16 +68,11 @@ def _fan_table() -> np.ndarray:
 
 def _fans(below: list[bool], above: list[bool]) -> list[int]:
     """Each of the 12 face slots' fan at one vertex, -1 where there is no face."""
-    parent = list(range(12))
-
-    def find(a: int) -> int:
-        while parent[a] != a:
-            a = parent[a]
-        return a
+    fans = UnionFind()
 
     def join(cells, faces) -> None:
         for i, j in edge_pairs(tuple(cells)):
-            parent[find(faces[i])] = find(faces[j])
+            fans.union(faces[j], faces[i])
 
     # The vertical edge below t and the one above.
     join(below, [BELOW_SLOT[w] for w in _WALL_BETWEEN])
@@ -92,7 +89,7 @@ def _fans(below: list[bool], above: list[bool]) -> list[int]:
     present += [below[r] != below[lft] for r, lft in (_BESIDE[w] for w in range(4))]
     present += [above[r] != above[lft] for r, lft in (_BESIDE[w] for w in range(4))]
     roots: dict[int, int] = {}
-    return [roots.setdefault(find(s), len(roots)) if present[s] else -1 for s in range(12)]
+    return [roots.setdefault(fans[s], len(roots)) if present[s] else -1 for s in range(12)]
 
 
 FAN_TABLE = _fan_table()

@@ -1,12 +1,12 @@
 """The boundary loops of the swept cross-section, kept from one height to the next.
 
 Each loop is a cyclic sequence of oriented segments (covered side on the
-left) in a :mod:`~reeb_scad.sweep.sequences` tree, whose root carries the
+left) in a :mod:`~reeb_scad.sweep.surface.sequences` tree, whose root carries the
 loop's number; every segment is also filed by the line it lies on, so the
 segment through a point is found by bisection.
 
 At a height the cross-section changes only inside windows
-(:mod:`reeb_scad.sweep.window`).  A loop with a chain below t in a level
+(:mod:`reeb_scad.sweep.surface.window`).  A loop with a chain below t in a level
 component that has a face is *touched*: it is cut where those chains cross
 the windows' edges, they are dropped, and the parts between (which do not
 change, chains without a face included) are joined again with the chains
@@ -20,9 +20,10 @@ the loops are.
 from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
+from dataclasses import dataclass, field
 
 from reeb_scad.connectivity import UnionFind
-from reeb_scad.sweep.sequences import (
+from reeb_scad.sweep.surface.sequences import (
     Node,
     at,
     build,
@@ -33,7 +34,7 @@ from reeb_scad.sweep.sequences import (
     position,
     root_of,
 )
-from reeb_scad.sweep.window import Chain, WindowLevel
+from reeb_scad.sweep.surface.window import Chain, WindowLevel
 
 Point = tuple[float, float]
 
@@ -148,60 +149,79 @@ class Boundary:
         Returns, per level component that changes, the loops that end there
         (numbers from before), the loops that begin there, and a point of it.
         """
-        below: list[Chain] = []
-        above: list[Chain] = []
-        faced: set[int] = set()
-        points: dict[int, Point] = {}
-        for level in levels:
-            for chain in level.chains:
-                (above if chain.side else below).append(chain)
-            faced.update(level.faced)
-            points.update(level.points)
+        seen = _Seen.of(levels)
+        joined = UnionFind()  # level components joined through a loop
+        touched, roots = self._touched(seen)
+        leaving = self._cut_touched(touched, roots, joined)
+        new_loops = self._new_loops(seen, leaving)
+        # A loop joins the level components of all its chains.
+        for _, cycle in new_loops:
+            joined.union(*(chain.component for chain in cycle))
+        changes: dict[int, _Change] = {}
+        for loop, chains in touched.items():
+            first = chains[0]
+            change = changes.setdefault(joined.find(first.component), _Change())
+            change.ended.append(loop)
+            change.points.append(first.points[0])
+        for loop, cycle in new_loops:
+            change = changes.setdefault(joined.find(cycle[0].component), _Change())
+            change.begun.append(loop)
+            change.points.append(cycle[0].points[0])
+        for comp, p in seen.points.items():  # a face is a better point than a wall
+            change = changes.get(joined.find(comp))
+            if change is not None:
+                change.points[0] = p
+        return [(c.ended, c.begun, c.points[0]) for c in changes.values()]
 
-        # A chain with no face is the same below and above: it stays in its
-        # loop, as part of what lies outside the cuts.
+    def _touched(self, seen: _Seen) -> tuple[dict[int, list[Chain]], dict[int, Node]]:
+        """The loops with a chain below t in a faced level component: those chains,
+        and the root of each loop's sequence.
+
+        A chain with no face is the same below and above: it stays in its
+        loop, as part of what lies outside the cuts.
+        """
         chains_of: dict[int, list[Chain]] = {}
         roots: dict[int, Node] = {}
-        for chain in below:
-            if chain.component in faced:
+        for chain in seen.below:
+            if chain.component in seen.faced:
                 root = self.root_of(chain)
                 roots[root.loop] = root
                 chains_of.setdefault(root.loop, []).append(chain)
-        touched = chains_of.keys()
+        return chains_of, roots
 
-        joined = UnionFind()
-        leaving: dict[Point, tuple[Node, Point]] = {}  # crossing -> part outside, next crossing
-        for loop in touched:
-            chains = chains_of[loop]
-            first = chains[0]
-            for chain in chains[1:]:
-                joined.parent[joined.find(chain.component)] = joined.find(first.component)
-            if first.start is None:  # a closed loop inside a window
+    def _cut_touched(self, touched: dict[int, list[Chain]], roots, joined: UnionFind) -> dict:
+        """Cut the touched loops' chains out; the parts left outside, by the
+        crossing they leave from: (part, the crossing they come back in at)."""
+        leaving: dict[Point, tuple[Node, Point]] = {}
+        for loop, chains in touched.items():
+            joined.union(*(chain.component for chain in chains))
+            if chains[0].start is None:  # a closed loop inside a window
                 if len(chains) != 1:
                     raise AssertionError("a closed chain is not the whole loop")
                 self._drop(roots[loop])  # no cut has changed its tree
                 continue
-            ends = []
+            cuts = []
             for chain in chains:
                 _, entering = self._crossing(chain.start, chain.points[1])
-                ends.append([chain, entering, None])
-            for end in ends:
-                chain = end[0]
-                end[2], _ = self._crossing(chain.end, chain.points[-2])
-            self._cut_out(ends, leaving)
+                cuts.append(_Cut(chain, entering))
+            for cut_ in cuts:
+                cut_.last, _ = self._crossing(cut_.chain.end, cut_.chain.points[-2])
+            self._cut_out(cuts, leaving)
+        return leaving
 
-        # The chains above t that begin where a touched loop was cut, and the
-        # closed ones with a face, make the new loops.
+    def _new_loops(self, seen: _Seen, leaving: dict) -> list[tuple[int, list[Chain]]]:
+        """The chains above t that begin where a touched loop was cut, and the
+        closed ones with a face, made into new loops: (number, chains) each."""
         cut_at = {back_in for _, back_in in leaving.values()}
         starting: dict[Point, Chain] = {}
         new_loops: list[tuple[int, list[Chain]]] = []
-        for chain in above:
+        for chain in seen.above:
             if chain.start is None:
-                if chain.component in faced:
+                if chain.component in seen.faced:
                     new_loops.append((self._new_loop([self._chain_tree(chain)]), [chain]))
             elif chain.start in cut_at:
                 starting[chain.start] = chain
-            elif chain.component in faced:
+            elif chain.component in seen.faced:
                 raise AssertionError("a chain with a face above t crosses no touched loop")
         while starting:
             first_start, chain = starting.popitem()
@@ -217,33 +237,14 @@ class Boundary:
             new_loops.append((self._new_loop(parts), cycle))
         if leaving:
             raise AssertionError("a part of a loop outside the windows was left over")
+        return new_loops
 
-        # A loop joins the level components of all its chains.
-        for _, cycle in new_loops:
-            for chain in cycle[1:]:
-                joined.parent[joined.find(chain.component)] = joined.find(cycle[0].component)
-        result: dict[int, tuple[list[int], list[int], list[Point]]] = {}
-        for loop in touched:
-            first = chains_of[loop][0]
-            entry = result.setdefault(joined.find(first.component), ([], [], []))
-            entry[0].append(loop)
-            entry[2].append(first.points[0])
-        for loop, cycle in new_loops:
-            entry = result.setdefault(joined.find(cycle[0].component), ([], [], []))
-            entry[1].append(loop)
-            entry[2].append(cycle[0].points[0])
-        for comp, p in points.items():  # a face is a better point than a wall
-            entry = result.get(joined.find(comp))
-            if entry is not None:
-                entry[2][0] = p
-        return [(ended, begun, where[0]) for ended, begun, where in result.values()]
-
-    def _cut_out(self, ends: list, leaving: dict) -> None:
+    def _cut_out(self, cuts: list[_Cut], leaving: dict) -> None:
         """Cut one loop's chains below t out of it, filing the parts left outside."""
-        root = root_of(ends[0][1])
+        root = root_of(cuts[0].entering)
         size = root.size
         marked = sorted(
-            ((position(entering), position(last), chain) for chain, entering, last in ends),
+            ((position(c.entering), position(c.last), c.chain) for c in cuts),
             key=lambda mark: mark[0],
         )
         shift = marked[0][0]
@@ -263,6 +264,46 @@ class Boundary:
             nxt = spans[(k + 1) % len(spans)][2]
             leaving[chain.end] = (outside, nxt.start)
             at = following
+
+
+@dataclass
+class _Seen:
+    """The chains below and above t in all of a height's windows, the level
+    components with a face, and a face's centre for each of those."""
+
+    below: list[Chain] = field(default_factory=list)
+    above: list[Chain] = field(default_factory=list)
+    faced: set[int] = field(default_factory=set)
+    points: dict[int, Point] = field(default_factory=dict)
+
+    @classmethod
+    def of(cls, levels: list[WindowLevel]) -> _Seen:
+        seen = cls()
+        for level in levels:
+            for chain in level.chains:
+                (seen.above if chain.side else seen.below).append(chain)
+            seen.faced.update(level.faced)
+            seen.points.update(level.points)
+        return seen
+
+
+@dataclass
+class _Cut:
+    """Where a chain below t leaves its loop: the segment starting at its first
+    crossing, and the one ending at its last."""
+
+    chain: Chain
+    entering: Node
+    last: Node | None = None
+
+
+@dataclass
+class _Change:
+    """A level component that changes: loops ending and beginning, points of it."""
+
+    ended: list[int] = field(default_factory=list)
+    begun: list[int] = field(default_factory=list)
+    points: list[Point] = field(default_factory=list)
 
 
 def _next(node: Node) -> Node:
