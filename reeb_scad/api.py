@@ -2,35 +2,61 @@
 
 from __future__ import annotations
 
-import gc
 from pathlib import Path
 
 import networkx as nx
 import numpy as np
 
-from reeb_scad.errors import Diagnostic, ReebScadError
-from reeb_scad.graph import build_graph
-from reeb_scad.model import AXES, Model, as_boxes
+from reeb_scad import methods
+from reeb_scad.errors import InputFileError
+from reeb_scad.model import Model, as_boxes
 from reeb_scad.scad import decode_source, evaluate, parse_program
 
-METHODS = ("sweep", "naive", "mesh")
-DOMAINS = ("solid", "surface")
-# The domain each method computes when none is asked for.
-DEFAULT_DOMAIN = {"sweep": "solid", "naive": "solid", "mesh": "surface"}
+__all__ = ["load", "mesh_reeb_graph", "parse", "reeb_graph"]
 
 
 def parse(text: str, filename: str | None = None) -> Model:
-    """Evaluate OpenSCAD source text to a :class:`Model`; raises :class:`ReebScadError`."""
+    """Evaluate OpenSCAD source text to a :class:`~reeb_scad.model.Model`.
+
+    Parameters
+    ----------
+    text : str
+        The program.
+    filename : str, optional
+        The name messages give the source by.
+
+    Returns
+    -------
+    Model
+        The boxes, where each came from, and the warnings of evaluation.
+
+    Raises
+    ------
+    ReebScadError
+        A :class:`~reeb_scad.errors.ScadSyntaxError`,
+        :class:`~reeb_scad.errors.UnsupportedError` or
+        :class:`~reeb_scad.errors.BadValueError`, with its position.
+
+    Examples
+    --------
+    >>> model = parse("translate([0.1, 0, 0]) cube(0.2); translate([0.3, 0, 0]) cube(1);")
+    >>> bool(model.boxes[0, 1, 0] == model.boxes[1, 0, 0])   # 0.1 + 0.2 is exactly 0.3
+    True
+    """
     return evaluate(parse_program(text, filename))
 
 
 def load(path: str | Path) -> Model:
-    """Read and evaluate a ``.scad`` file."""
+    """Read and evaluate a ``.scad`` file; see :func:`parse`.
+
+    Raises :class:`~reeb_scad.errors.InputFileError` when the file cannot be
+    read or is not UTF-8.
+    """
     name = str(path)
     try:
         data = Path(path).read_bytes()
     except OSError as exc:
-        raise ReebScadError(f"cannot read the file: {exc.strerror or exc}", file=name) from None
+        raise InputFileError(f"cannot read the file: {exc.strerror or exc}", file=name) from None
     return parse(decode_source(data, name), name)
 
 
@@ -45,72 +71,49 @@ def reeb_graph(
 ) -> nx.MultiDiGraph:
     """The Reeb graph of the height ``axis`` on a model or an (n, 2, 3) array of boxes.
 
-    Nodes carry ``height``, ``kind`` (min, max, join, split, saddle), ``down``,
-    ``up`` and a representative point ``x, y, z``; arcs point upward.
-    ``graph.graph["warnings"]`` lists contacts through an edge or corner only,
-    where they leave two boxes apart.
+    Parameters
+    ----------
+    model : Model or array of shape (n, 2, 3)
+        The boxes: lower and upper corners.
+    axis : {"x", "y", "z"} or {0, 1, 2}
+        The height.
+    domain : {"solid", "surface"}, optional
+        What a level set is: the cross-section of the solid, or its boundary
+        curves.  The method's own domain by default (see
+        :data:`~reeb_scad.methods.METHODS`).
+    method : {"sweep", "naive", "mesh"}
+        The exact sweep (either domain), the paper's Algorithm 1 (solid), or
+        manifold3d's union and ascending paths (surface).
+    raw : bool
+        With ``method="mesh"``: keep the tie-broken graph, with its extra
+        saddle pairs at tied heights.
+    progress : callable, optional
+        ``progress(done, total)``, called now and then during a long sweep.
 
-    ``domain`` is ``"solid"`` (level sets are cross-sections) or ``"surface"``
-    (level sets are their boundary curves); the sweep computes either from the
-    boxes, the paper's algorithm the solid graph only, and ``method="mesh"``
-    (manifold3d's union, then ascending paths) the surface graph only.
-    ``raw=True`` (mesh only) keeps the tie-broken graph with its extra saddle
-    pairs at tied heights instead of merging them.  ``progress(done, total)``
-    is called now and then during a long sweep.
+    Returns
+    -------
+    networkx.MultiDiGraph
+        Arcs point upward.  Nodes carry ``height``, ``kind`` (min, max,
+        join, split, saddle), ``down``, ``up`` and a representative point
+        ``x, y, z``; ``graph.graph["warnings"]`` holds
+        :class:`~reeb_scad.errors.Diagnostic` objects for contacts through an
+        edge or corner only, where they leave two boxes apart.
+
+    Examples
+    --------
+    A square frame standing upright: it splits and joins again, a loop.
+
+    >>> frame = parse("cube([3, 1, 1]); translate([0, 0, 2]) cube([3, 1, 1]);"
+    ...               "cube([1, 1, 3]); translate([2, 0, 0]) cube([1, 1, 3]);")
+    >>> graph = reeb_graph(frame, "z")
+    >>> [(d["kind"], d["height"]) for _, d in graph.nodes(data=True)]
+    [('min', 0.0), ('split', 1.0), ('join', 2.0), ('max', 3.0)]
+    >>> graph.number_of_edges()
+    4
     """
-    paused = gc.isenabled()
-    gc.disable()  # results are large and acyclic: collections would only slow them down
-    try:
-        return _reeb_graph(model, axis, domain, method, raw, progress)
-    finally:
-        if paused:
-            gc.enable()
-
-
-def _reeb_graph(model, axis, domain, method, raw, progress) -> nx.MultiDiGraph:
     if not isinstance(model, Model):
         model = Model(as_boxes(model))
-    axis_index = _axis_index(axis)
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, not {method!r}")
-    domain = DEFAULT_DOMAIN[method] if domain is None else domain
-    if domain not in DOMAINS:
-        raise ValueError(f"domain must be one of {DOMAINS}, not {domain!r}")
-    if (method, domain) not in SUPPORTED:
-        raise ValueError(f"method {method!r} computes the {DEFAULT_DOMAIN[method]} domain only")
-    if raw and method != "mesh":
-        raise ValueError("raw=True applies to method='mesh' only")
-    if method == "mesh":
-        from reeb_scad.mesh.meshing import mesh_boxes
-
-        graph = mesh_reeb_graph(mesh_boxes(model.boxes).mesh, axis_index, raw=raw)
-        graph.graph["warnings"] = []
-        return graph
-    if method == "sweep" and domain == "surface":
-        from reeb_scad.contacts import touching_pairs
-        from reeb_scad.sweep.surface import sweep_surface
-
-        contacts = touching_pairs(model.boxes)
-        raw = sweep_surface(model.boxes, axis_index, contacts=contacts, progress=progress)
-        warnings = _thin_contact_warnings(model, axis_index, contacts[1])
-    elif method == "sweep":
-        from reeb_scad.sweep.solid import sweep_solid
-
-        result = sweep_solid(model.boxes, axis_index, progress=progress)
-        raw, warnings = (
-            result.graph,
-            [_contact_warning(model, c, axis_index) for c in result.weak_contacts],
-        )
-    elif method == "naive":
-        from reeb_scad.sweep.naive import naive_reeb
-
-        raw, warnings = naive_reeb(model.boxes, axis_index), []
-    graph = build_graph(raw, axis=AXES[axis_index], domain=domain, method=method)
-    graph.graph["warnings"] = [str(w) for w in warnings]
-    return graph
-
-
-SUPPORTED = {("sweep", "solid"), ("sweep", "surface"), ("naive", "solid"), ("mesh", "surface")}
+    return methods.run(model, axis, domain, method, raw=raw, progress=progress).graph()
 
 
 def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.MultiDiGraph:
@@ -119,54 +122,13 @@ def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.Mul
     ``mesh`` is a :class:`~reeb_scad.mesh.surface.TriangleMesh`.  By default
     nodes joined by arcs at one height are merged (the exact graph with ties);
     ``raw=True`` keeps the tie-broken Morse graph.
+
+    Examples
+    --------
+    >>> from reeb_scad.mesh.meshing import mesh_boxes
+    >>> mesh = mesh_boxes(np.array([[[0, 0, 0], [1, 1, 1]]], float)).mesh
+    >>> graph = mesh_reeb_graph(mesh)
+    >>> [d["kind"] for _, d in graph.nodes(data=True)], graph.graph["warnings"]
+    (['min', 'max'], [])
     """
-    from reeb_scad.graph import contract_flat_arcs
-    from reeb_scad.mesh.ascending import ascending_paths
-
-    axis_index = _axis_index(axis)
-    result, _ = ascending_paths(mesh, mesh.vertices[:, axis_index])
-    if raw:
-        return build_graph(
-            result, axis=AXES[axis_index], domain="surface", method="mesh-raw", keep_regular=True
-        )
-    return build_graph(
-        contract_flat_arcs(result), axis=AXES[axis_index], domain="surface", method="mesh"
-    )
-
-
-def _axis_index(axis: str | int) -> int:
-    if axis in AXES:
-        return AXES.index(axis)
-    if axis in (0, 1, 2):
-        return int(axis)
-    raise ValueError(f"axis must be one of x, y, z, not {axis!r}")
-
-
-def _thin_contact_warnings(model: Model, axis: int, dims: np.ndarray) -> list[Diagnostic]:
-    """The edge and corner contacts the solid sweep warns about (only run when there are any).
-
-    ``dims`` are the dimensions of the boxes' contacts (from ``touching_pairs``).
-    """
-    from reeb_scad.sweep.solid import sweep_solid
-
-    if not (dims < 2).any():
-        return []
-    weak = sweep_solid(model.boxes, axis).weak_contacts
-    return [_contact_warning(model, c, axis) for c in weak]
-
-
-def _contact_warning(model: Model, contact, axis: int) -> Diagnostic:
-    where = "a corner" if contact.dimension == 0 else "an edge"
-    other = model.describe_box(contact.second)
-    first = (
-        "this cube"
-        if model.sources[contact.first] is not None
-        else model.describe_box(contact.first)
-    )
-    height = f"{AXES[axis]}={contact.height:g}"
-    return Diagnostic(
-        f"{first} and {other} touch only at {where}; at {height} they are not connected "
-        "(boxes connect through a shared face or volume, not an edge or corner)",
-        model.sources[contact.first],
-        model.file,
-    )
+    return methods.run(mesh, axis, "surface", "mesh", raw=raw).graph()

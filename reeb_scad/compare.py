@@ -12,16 +12,12 @@ import time
 from dataclasses import dataclass, field
 
 import networkx as nx
-import numpy as np
 
-from reeb_scad import api
-from reeb_scad.contacts import touching_pairs
+from reeb_scad import methods
+from reeb_scad.axes import axis_index
 from reeb_scad.graph import KINDS, component_count, equivalent, loop_count
-from reeb_scad.model import AXES, Model
-from reeb_scad.sections import find_hole
-from reeb_scad.text import number
-
-NAIVE_LIMIT = 1500  # the paper's algorithm is O(n^3): beyond this it takes too long
+from reeb_scad.methods import DOMAINS, METHODS, Variant, hole_reason
+from reeb_scad.model import Model
 
 
 @dataclass
@@ -56,93 +52,51 @@ class Comparison:
 
 
 def compare(model: Model, axis: str | int = "z") -> Comparison:
-    axis_index = AXES.index(axis) if isinstance(axis, str) else int(axis)
-    runs = {
-        "sweep": _run("sweep", "solid", lambda: api.reeb_graph(model, axis_index)),
-        "surface sweep": _run(
-            "surface sweep", "surface", lambda: api.reeb_graph(model, axis_index, "surface")
-        ),
-        "mesh": _run("mesh", "surface", lambda: api.reeb_graph(model, axis_index, method="mesh")),
-        "mesh --raw": _run(
-            "mesh --raw",
-            "surface",
-            lambda: api.reeb_graph(model, axis_index, method="mesh", raw=True),
-            note="tie-broken: extra saddle pairs at tied heights",
-        ),
-    }
-    if len(model) <= NAIVE_LIMIT:
-        runs["naive"] = _run(
-            "naive", "solid", lambda: api.reeb_graph(model, axis_index, "solid", "naive")
-        )
-    else:
-        runs["naive"] = Run("naive", "solid", None, note=f"skipped: O(n^3), n > {NAIVE_LIMIT}")
-    order = ["sweep", "naive", "surface sweep", "mesh", "mesh --raw"]
-    result = Comparison([runs[k] for k in order])
-    graphs = {k: run.graph for k, run in runs.items()}
-    if graphs["naive"] is not None:
-        agree = equivalent(graphs["sweep"], graphs["naive"])
-        reason = "" if agree else _naive_reason(model, axis_index)
-        result.verdicts.append(Verdict("sweep", "naive", agree, reason))
-    agree = equivalent(graphs["sweep"], graphs["surface sweep"])
-    reason = "" if agree else _domain_reason(model, axis_index)
-    result.verdicts.append(Verdict("sweep", "surface sweep", agree, reason))
-    agree = equivalent(graphs["surface sweep"], graphs["mesh"])
-    reason = "" if agree else _contact_reason(model)
-    result.verdicts.append(Verdict("surface sweep", "mesh", agree, reason))
+    """Every variant of every method in :data:`~reeb_scad.methods.METHODS` on ``model``.
+
+    Runs are shown solid domain first, each domain in the table's order.
+    Within a domain each run is compared with the exact method's, and the
+    exact solid and surface graphs with each other; a difference is fine
+    when the method (or, between domains, a cross-section's hole) explains it.
+    """
+    axis = axis_index(axis)
+    variants = sorted(
+        (v for m in METHODS.values() for v in m.variants),
+        key=lambda v: DOMAINS.index(v.domain),
+    )
+    runs = [_run(model, axis, v) for v in variants]
+    result = Comparison(runs)
+    reference: Run | None = None  # the exact graph of the domain before
+    for domain in DOMAINS:
+        mine = [
+            (r, v) for r, v in zip(runs, variants) if v.domain == domain and r.graph is not None
+        ]
+        exact = next((r for r, v in mine if METHODS[v.method].exact), None)
+        if exact is None:
+            continue
+        if reference is not None:
+            result.verdicts.append(_verdict(reference, exact, hole_reason, model, axis))
+        for run, variant in mine:
+            if run is not exact and not variant.note:
+                explain = METHODS[variant.method].explain
+                result.verdicts.append(_verdict(exact, run, explain, model, axis))
+        reference = exact
     return result
 
 
-def _run(label, domain, compute, note="") -> Run:
+def _run(model: Model, axis: int, variant: Variant) -> Run:
+    method = METHODS[variant.method]
+    if method.limit is not None and len(model) > method.limit:
+        return Run(variant.label, variant.domain, None, note=f"skipped: O(n^3), n > {method.limit}")
     start = time.perf_counter()
-    graph = compute()
-    return Run(label, domain, graph, time.perf_counter() - start, note)
+    graph = methods.run(model, axis, variant.domain, variant.method, raw=variant.raw).graph()
+    return Run(variant.label, variant.domain, graph, time.perf_counter() - start, variant.note)
 
 
-def _naive_reason(model: Model, axis: int) -> str:
-    """Two boxes meeting face to face through a plane: the paper's blind spot."""
-    pairs, dims = touching_pairs(model.boxes)
-    faces = pairs[dims == 2]
-    boxes = model.boxes
-    overlap = np.minimum(boxes[faces[:, 0], 1, axis], boxes[faces[:, 1], 1, axis]) - np.maximum(
-        boxes[faces[:, 0], 0, axis], boxes[faces[:, 1], 0, axis]
-    )
-    through_plane = faces[overlap == 0]
-    if not len(through_plane):
-        return ""
-    a, b = (int(i) for i in through_plane[0])
-    height = max(boxes[a, 0, axis], boxes[b, 0, axis])
-    return (
-        f"{model.describe_box(a)} and {model.describe_box(b)} meet face to face at "
-        f"{AXES[axis]}={number(height)}; the paper's algorithm links components across a "
-        "height only through a box that spans it"
-    )
-
-
-def _domain_reason(model: Model, axis: int) -> str:
-    hole = find_hole(model.boxes, axis)
-    if hole is None:
-        return ""
-    u, v = (AXES[a] for a in range(3) if a != axis)
-    return (
-        f"solid vs surface: the cross-section at {number(hole.low)} < {AXES[axis]} < "
-        f"{number(hole.high)} has a hole (around {u}={number(hole.point[0])}, "
-        f"{v}={number(hole.point[1])}); its rim is a second boundary loop, so the surface "
-        "graph has an arc there that the solid graph has not"
-    )
-
-
-def _contact_reason(model: Model) -> str:
-    """Edge or corner contacts: manifold3d decides their topology its own way."""
-    pairs, dims = touching_pairs(model.boxes)
-    thin = pairs[dims < 2]
-    if not len(thin):
-        return ""
-    a, b = (int(i) for i in thin[0])
-    return (
-        f"{model.describe_box(a)} and {model.describe_box(b)} touch only at an edge or corner "
-        f"({len(thin)} such contact{'s' if len(thin) > 1 else ''}); manifold3d makes such a "
-        "mesh manifold in its own way and may join what contact through area keeps apart"
-    )
+def _verdict(first: Run, second: Run, explain, model: Model, axis: int) -> Verdict:
+    agree = equivalent(first.graph, second.graph)
+    reason = "" if agree or explain is None else explain(model, axis)
+    return Verdict(first.label, second.label, agree, reason)
 
 
 def format_comparison(result: Comparison, title: str = "") -> str:

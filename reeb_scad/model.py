@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
+from reeb_scad.axes import AXES
+from reeb_scad.contacts import Contacts, touching_pairs
 from reeb_scad.errors import Diagnostic, SourcePos
 
-AXES = ("x", "y", "z")
+__all__ = ["AXES", "Model", "as_boxes"]
 
 
 @dataclass(frozen=True)
@@ -17,13 +20,24 @@ class Model:
 
     ``sources[i]`` is the position of the ``cube`` call that made box ``i``
     (``None`` for boxes given as an array); ``warnings`` are what evaluation
-    reported.
+    reported.  What is derived from the boxes alone is computed once and kept
+    on the model: :attr:`contacts`, and whatever a method files in
+    :attr:`derived` (such as the edge and corner contacts along an axis).
+
+    Examples
+    --------
+    >>> model = Model(np.array([[[0, 0, 0], [1, 1, 1]], [[1, 0, 0], [2, 1, 1]]], float))
+    >>> len(model), model.describe_box(1)
+    (2, 'box 1')
+    >>> model.contacts.pairs.tolist(), model.contacts.dims.tolist()
+    ([[0, 1]], [2])
     """
 
     boxes: np.ndarray
     sources: tuple[SourcePos | None, ...] = ()
     warnings: tuple[Diagnostic, ...] = field(default=())
     file: str | None = None
+    derived: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not self.sources:
@@ -31,6 +45,11 @@ class Model:
 
     def __len__(self) -> int:
         return len(self.boxes)
+
+    @cached_property
+    def contacts(self) -> Contacts:
+        """Every pair of touching boxes and how they touch, computed once."""
+        return touching_pairs(self.boxes)
 
     def describe_box(self, index: int) -> str:
         """Where box ``index`` came from, for messages."""

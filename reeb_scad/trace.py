@@ -2,22 +2,24 @@
 
 from __future__ import annotations
 
+from reeb_scad import methods
 from reeb_scad.graph import node_kind
 from reeb_scad.model import AXES, Model
-from reeb_scad.sweep.solid import Step, sweep_solid
-from reeb_scad.text import number
+from reeb_scad.sweep.solid import Step
+from reeb_scad.text import number, plural
 
 
 def trace_steps(model: Model, axis: int, labels: bool = False) -> list[Step]:
-    return sweep_solid(model.boxes, axis, trace=True, trace_labels=labels).steps
+    """The solid sweep's steps on ``model`` (with each box's component if ``labels``)."""
+    return methods.run(model, axis, "solid", "sweep", trace=True, trace_labels=labels).steps
 
 
 def describe_event(step: Step) -> str:
     parts = []
     if step.starts:
-        parts.append(f"{len(step.starts)} box{'es' if len(step.starts) > 1 else ''} begin")
+        parts.append(f"{plural(len(step.starts), 'box', 'boxes')} begin")
     if step.ends:
-        parts.append(f"{len(step.ends)} box{'es' if len(step.ends) > 1 else ''} end")
+        parts.append(f"{plural(len(step.ends), 'box', 'boxes')} end")
     return ", ".join(parts)
 
 
