@@ -6,11 +6,14 @@ import argparse
 import sys
 import time
 from collections.abc import Sequence
+from functools import cache
 
-from reeb_scad import api
+from reeb_scad import api, methods
+from reeb_scad.axes import axis_index
 from reeb_scad.errors import ReebScadError
 from reeb_scad.mesh.files import is_mesh_file
-from reeb_scad.readwrite import to_dot, to_graphml, to_json, write_outputs
+from reeb_scad.methods import DOMAINS, METHODS
+from reeb_scad.readwrite import WRITERS, write_outputs
 from reeb_scad.text import summary
 
 EXAMPLES = """\
@@ -83,14 +86,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--method",
-        choices=api.METHODS,
-        help="sweep: the exact sweep (default for .scad); naive: the paper's Algorithm 1, "
-        "which misses cubes that touch only face to face; mesh: mesh the union with "
-        "manifold3d and run ascending paths (default for mesh files; implies --domain surface)",
+        choices=tuple(METHODS),
+        help="; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()),
     )
     parser.add_argument(
         "--domain",
-        choices=api.DOMAINS,
+        choices=DOMAINS,
         help="solid: level sets are cross-sections of the solid (default for sweep and "
         "naive); surface: level sets are their boundary curves, as mesh methods compute "
         "(sweep and mesh)",
@@ -107,11 +108,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="run every method that applies, print a table and say which agree",
     )
     out = parser.add_argument_group("output (each FILE may be - for standard output)")
-    out.add_argument("--dot", metavar="FILE", help="Graphviz DOT")
-    out.add_argument("--json", metavar="FILE", help="JSON, networkx node-link data")
-    out.add_argument("--graphml", metavar="FILE", help="GraphML")
-    out.add_argument("--png", metavar="FILE", help="a picture: the model beside its Reeb graph")
-    out.add_argument("--svg", metavar="FILE", help="the same picture as SVG")
+    for writer in WRITERS.values():
+        out.add_argument(f"--{writer.name}", metavar="FILE", help=writer.help)
     parser.add_argument(
         "--trace",
         action="store_true",
@@ -144,32 +142,37 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
     mesh_input = is_mesh_file(args.model)
+    readers = [m.name for m in METHODS.values() if m.reads_meshes]
     if args.method is None:
-        args.method = "mesh" if mesh_input else "sweep"
+        args.method = readers[0] if mesh_input else "sweep"
+    method = METHODS[args.method]
     if args.domain is None:
-        args.domain = api.DEFAULT_DOMAIN[args.method]
-    if mesh_input and args.method != "mesh":
-        parser.error(f"{args.model} is a mesh: only --method mesh applies to it")
-    if (args.method, args.domain) not in api.SUPPORTED:
+        args.domain = method.domains[0]
+    if mesh_input and not method.reads_meshes:
+        parser.error(f"{args.model} is a mesh: only --method {readers[0]} applies to it")
+    if args.domain not in method.domains:
         parser.error(
-            f"--method {args.method} computes the {api.DEFAULT_DOMAIN[args.method]} graph, "
+            f"--method {args.method} computes the {method.domains[0]} graph, "
             f"not --domain {args.domain}"
         )
-    if args.raw and args.method != "mesh":
-        parser.error("--raw applies to --method mesh only")
-    outputs = args.dot or args.json or args.graphml or args.png or args.svg
+    if args.raw and not method.allows("raw", args.domain):
+        takers = [m.name for m in METHODS.values() if "raw" in m.options]
+        parser.error(f"--raw applies to --method {takers[0]} only")
+    outputs = any(getattr(args, name) for name in WRITERS)
     if args.compare and (outputs or mesh_input or args.raw or args.trace):
         parser.error("--compare prints a table: it takes a .scad model and no outputs")
-    if args.trace and (args.method != "sweep" or args.domain != "solid"):
+    if args.trace and not method.allows("trace", args.domain):
         parser.error("--trace follows the solid sweep (--method sweep)")
 
 
 def _run(args: argparse.Namespace) -> int:
+    axis = axis_index(args.axis)
     if is_mesh_file(args.model):
         from reeb_scad.mesh.files import load_mesh
 
         mesh = load_mesh(args.model)
-        graph = api.mesh_reeb_graph(mesh, args.axis, raw=args.raw)
+        result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)
+        graph = result.graph()
         size = f"{len(mesh.triangles)} triangles"
         return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
     if args.model == "-":
@@ -183,54 +186,47 @@ def _run(args: argparse.Namespace) -> int:
     if args.compare:
         from reeb_scad.compare import compare, format_comparison
 
-        result = compare(model, args.axis)
+        comparison = compare(model, axis)
         title = f"{args.model}: {len(model)} boxes; Reeb graphs of {args.axis}"
-        sys.stdout.write(format_comparison(result, title))
-        return 0 if result.ok else 1
-    graph = api.reeb_graph(
+        sys.stdout.write(format_comparison(comparison, title))
+        return 0 if comparison.ok else 1
+    result = methods.run(
         model,
-        axis=args.axis,
-        domain=args.domain,
-        method=args.method,
+        axis,
+        args.domain,
+        args.method,
         raw=args.raw,
+        trace=args.trace,
         progress=_Progress(),
     )
-    if not _report(graph.graph["warnings"], args.strict):
+    if not _report(result.diagnostics, args.strict):
         return 1
+    graph = result.graph()
     if args.trace:
-        from reeb_scad.trace import format_trace, trace_steps
+        from reeb_scad.trace import format_trace
 
-        axis = "xyz".index(args.axis)
-        sys.stdout.write(format_trace(trace_steps(model, axis), axis, f"{args.model}: sweep"))
+        sys.stdout.write(format_trace(result.steps, axis, f"{args.model}: sweep"))
     return _write(args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model))
 
 
 def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
-    from reeb_scad.draw import figures
+    from reeb_scad.draw import pictures
 
-    axis = "xyz".index(args.axis)
+    axis = axis_index(args.axis)
     if model is not None:
-        return figures.model_and_graph(model, graph, axis, args.model).figure
-    return figures.mesh_and_graph(mesh, graph, axis, args.model).figure
+        return pictures.model_and_graph(model, graph, axis, args.model)
+    return pictures.mesh_and_graph(mesh, graph, axis, args.model)
 
 
 def _write(args: argparse.Namespace, graph, size: str, picture) -> int:
-    outputs = []
-    if args.dot:
-        outputs.append((args.dot, to_dot(graph).encode()))
-    if args.json:
-        outputs.append((args.json, to_json(graph).encode()))
-    if args.graphml:
-        outputs.append((args.graphml, to_graphml(graph)))
-    if args.png or args.svg:
-        from reeb_scad.draw.figures import render
-
-        figure = picture()
-        for path, fmt in ((args.png, "png"), (args.svg, "svg")):
-            if path:
-                outputs.append((path, render(figure, fmt)))
+    picture = cache(picture)  # drawn once, for --png and --svg alike
+    outputs = [
+        (path, writer.export(graph, picture))
+        for name, writer in WRITERS.items()
+        if (path := getattr(args, name))
+    ]
     if outputs:
-        write_outputs(outputs)
+        write_outputs(outputs, sys.stdout.buffer)
     elif not args.trace:
         method = args.method + (" --raw" if args.raw else "")
         title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, method {method})"
@@ -240,9 +236,7 @@ def _write(args: argparse.Namespace, graph, size: str, picture) -> int:
 
 def _report(warnings, strict: bool) -> bool:
     """Print warnings (as errors with --strict); False when they stop the run."""
-    shown = [str(w) for w in warnings]
-    if strict:
-        shown = [w.replace(": warning: ", ": error: ", 1) + " [--strict]" for w in shown]
+    shown = [w.as_error() if strict else str(w) for w in warnings]
     for line in shown[:MAX_WARNINGS]:
         print(line, file=sys.stderr)
     if len(shown) > MAX_WARNINGS:

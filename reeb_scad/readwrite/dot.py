@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import networkx as nx
 
+from reeb_scad.readwrite.writer import Writer
 from reeb_scad.text import number
 
 COLOURS = {
@@ -53,3 +54,11 @@ def to_dot(graph: nx.MultiDiGraph, name: str = "reeb") -> str:
             lines.append("  { rank=same; " + " ".join(f"{v};" for v in nodes) + " }")
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+def export_dot(graph: nx.MultiDiGraph, picture=None) -> bytes:
+    """:func:`to_dot` as UTF-8 bytes."""
+    return to_dot(graph).encode()
+
+
+WRITERS = {"dot": Writer("dot", "Graphviz DOT", export_dot)}

@@ -3,21 +3,28 @@
 Every output is rendered before any file is touched; each file is written to
 a temporary file beside it and renamed over the target only when all of them
 were written, so an error leaves no new file and every old one untouched.
-``-`` means standard output.
+``-`` means the stream the caller gives (the command line's standard
+output): the library itself prints nothing.
 """
 
 from __future__ import annotations
 
 import os
-import sys
 import tempfile
 from pathlib import Path
+from typing import BinaryIO
 
-from reeb_scad.errors import ReebScadError
+from reeb_scad.errors import OutputFileError
 
 
-def write_outputs(outputs: list[tuple[str, bytes]]) -> None:
-    """Write ``(path, content)`` pairs atomically; raises :class:`ReebScadError`."""
+def write_outputs(outputs: list[tuple[str, bytes]], stdout: BinaryIO | None = None) -> None:
+    """Write ``(path, content)`` pairs atomically; a path ``-`` goes to ``stdout``.
+
+    Raises :class:`~reeb_scad.errors.OutputFileError` when one cannot be
+    written, and :class:`ValueError` for ``-`` without a stream.
+    """
+    if stdout is None and any(path == "-" for path, _ in outputs):
+        raise ValueError("an output to '-' needs a stdout stream")
     staged: list[tuple[str, Path]] = []
     try:
         for path, content in outputs:
@@ -25,13 +32,13 @@ def write_outputs(outputs: list[tuple[str, bytes]]) -> None:
                 continue
             target = Path(path)
             if target.is_dir():
-                raise ReebScadError(f"cannot write the output: {path} is a directory", file=path)
+                raise OutputFileError(f"cannot write the output: {path} is a directory", file=path)
             try:
                 fd, temp = tempfile.mkstemp(
                     prefix=f".{target.name}.", suffix=".tmp", dir=target.parent or "."
                 )
             except OSError as exc:
-                raise ReebScadError(
+                raise OutputFileError(
                     f"cannot write the output: {exc.strerror or exc}", file=path
                 ) from None
             staged.append((path, Path(temp)))
@@ -43,14 +50,14 @@ def write_outputs(outputs: list[tuple[str, bytes]]) -> None:
                 else:
                     os.chmod(temp, 0o666 & ~_umask())
             except OSError as exc:
-                raise ReebScadError(
+                raise OutputFileError(
                     f"cannot write the output: {exc.strerror or exc}", file=path
                 ) from None
         for path, temp in staged:
             try:
                 os.replace(temp, path)
             except OSError as exc:
-                raise ReebScadError(
+                raise OutputFileError(
                     f"cannot write the output: {exc.strerror or exc}", file=path
                 ) from None
         staged.clear()
@@ -59,8 +66,8 @@ def write_outputs(outputs: list[tuple[str, bytes]]) -> None:
             temp.unlink(missing_ok=True)
     for path, content in outputs:
         if path == "-":
-            sys.stdout.buffer.write(content)
-            sys.stdout.buffer.flush()
+            stdout.write(content)
+            stdout.flush()
 
 
 def _umask() -> int:

@@ -6,8 +6,12 @@ import io
 
 import networkx as nx
 
+from reeb_scad.readwrite.writer import Writer
 
-def to_graphml(graph: nx.MultiDiGraph) -> bytes:
+
+def to_graphml(graph: nx.MultiDiGraph, picture=None) -> bytes:
+    """The graph as GraphML (UTF-8 XML): attribute lists, such as the warnings,
+    become one string each, a line per item."""
     copy = graph.copy()
     for key, value in list(copy.graph.items()):
         if isinstance(value, (list, tuple)):
@@ -15,3 +19,6 @@ def to_graphml(graph: nx.MultiDiGraph) -> bytes:
     buffer = io.BytesIO()
     nx.write_graphml(copy, buffer)
     return buffer.getvalue()
+
+
+WRITERS = {"graphml": Writer("graphml", "GraphML", to_graphml)}
