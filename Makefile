@@ -24,14 +24,14 @@ tools:
 	fi
 
 lint: $(BIN)/.installed
-	$(BIN)/ruff check reeb_scad tests bench
+	$(BIN)/ruff check reeb_scad tests bench scripts
 
 test: $(BIN)/.installed tools lint
 	$(BIN)/python -m pytest -q
 
 # The seed paper's Figures 1, 8 and 9, from the models in models/ (PNG and SVG).
 figures: $(BIN)/.installed
-	MPLBACKEND=Agg $(BIN)/python -m reeb_scad.draw.figures --models models --out figures
+	$(BIN)/python scripts/paper_figures.py --models models --out figures
 
 # Every method on growing models: bench/results.md and bench/scaling.png.
 # Installs the bench extra (VTK, about 600 MB) on first use.

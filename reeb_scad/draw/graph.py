@@ -12,20 +12,15 @@ from __future__ import annotations
 
 import shutil
 import subprocess
-from dataclasses import dataclass
 
 import networkx as nx
 
+from reeb_scad.axes import AXES, axis_index, plane_axes
+from reeb_scad.draw import axes
 from reeb_scad.graph import KINDS
 from reeb_scad.readwrite.dot import COLOURS, to_dot
 
 DOT_LIMIT = 3000  # larger graphs are laid out from their points (dot gets slow)
-
-
-@dataclass
-class DrawnGraph:
-    nodes: int
-    arcs: int
 
 
 def horizontal_order(graph: nx.MultiDiGraph) -> dict[int, float]:
@@ -49,14 +44,13 @@ def horizontal_order(graph: nx.MultiDiGraph) -> dict[int, float]:
                 return x
         except (subprocess.SubprocessError, ValueError, OSError):
             pass
-    axis = graph.graph.get("axis", "z")
-    first = "xyz".replace(axis, "")[0]
+    first = AXES[plane_axes(axis_index(graph.graph.get("axis", "z")))[0]]
     return {v: float(d[first]) for v, d in graph.nodes(data=True)}
 
 
 def draw_reeb_graph(
     graph: nx.MultiDiGraph,
-    ax,
+    ax=None,
     *,
     title: str | None = None,
     highlight_nodes=(),
@@ -66,78 +60,121 @@ def draw_reeb_graph(
     legend: bool = True,
     node_size: float | None = None,
     name: str = "reeb",
-) -> DrawnGraph:
-    """Draw ``graph`` on a matplotlib axes; returns what was drawn.
+):
+    """Draw ``graph`` with its height as the vertical axis; returns the axes.
 
-    Artists get gids ``{name}-node-N`` and ``{name}-arc-U-V-K``: give each
-    graph of one figure its own ``name`` so that SVG ids stay unique.
+    Parameters
+    ----------
+    graph : networkx.MultiDiGraph
+        A Reeb graph, as :func:`reeb_scad.reeb_graph` returns it.
+    ax : matplotlib Axes, optional
+        Where to draw; new axes on a new pyplot figure when not given.
+    title : str, optional
+    highlight_nodes, highlight_arcs, faded_nodes, faded_arcs
+        Nodes, and arcs as ``(u, v, key)``, drawn in red or greyed out.
+    legend : bool
+        A legend of the kinds of node present.
+    node_size : float, optional
+        Marker area; by default smaller as the graph grows.
+    name : str
+        Artists get gids ``{name}-node-N`` and ``{name}-arc-U-V-K``: give
+        each graph of one figure its own ``name`` so that SVG ids stay unique.
+
+    Examples
+    --------
+    >>> from reeb_scad import parse, reeb_graph
+    >>> from reeb_scad.draw import new_figure
+    >>> graph = reeb_graph(parse("cube(1); translate([0, 0, 1]) cube(1);"))
+    >>> ax = draw_reeb_graph(graph, new_figure().add_subplot())
+    >>> drawn_counts(ax)
+    (2, 1)
     """
-    from matplotlib.patches import FancyArrowPatch
-    from matplotlib.path import Path
-
+    ax = axes(ax)
     x = horizontal_order(graph)
     xs = sorted(set(x.values()))
     spread = (xs[-1] - xs[0]) if len(xs) > 1 else 1.0
-    heights = [d["height"] for _, d in graph.nodes(data=True)]
-    h_span = (max(heights) - min(heights)) or 1.0
-    highlight_nodes, faded_nodes = set(highlight_nodes), set(faded_nodes)
-    highlight_arcs, faded_arcs = set(highlight_arcs), set(faded_arcs)
-    n = graph.number_of_nodes()
-    size = node_size or max(12.0, min(120.0, 2400.0 / max(n, 1)))
-
     # Parallel arcs bow apart by a fixed amount of the drawing's width, so a
     # loop between two close heights is as visible as one between far ones.
     bow = 0.2 * max(spread, 2.0)
-    arcs = 0
+    _draw_arcs(graph, ax, x, bow, set(highlight_arcs), set(faded_arcs), name)
+    size = node_size or max(12.0, min(120.0, 2400.0 / max(graph.number_of_nodes(), 1)))
+    _draw_nodes(graph, ax, x, size, set(highlight_nodes), set(faded_nodes), name)
+    widest = max((graph.number_of_edges(u, v) for u, v in graph.edges()), default=1)
+    margin = 0.15 * spread + bow * max(1.0, (widest - 1) / 2 + 0.5)
+    _frame(graph, ax, (xs[0] - margin, xs[-1] + margin))
+    if title:
+        ax.set_title(title, fontsize=10)
+    if legend:
+        _legend(graph, ax)
+    return ax
+
+
+def _frame(graph, ax, x_limits) -> None:
+    """Limits with room round the drawing, the height axis labelled, no box."""
+    heights = [d["height"] for _, d in graph.nodes(data=True)]
+    h_span = (max(heights) - min(heights)) or 1.0
+    ax.set_xlim(*x_limits)
+    ax.set_ylim(min(heights) - 0.08 * h_span, max(heights) + 0.08 * h_span)
+    ax.set_xticks([])
+    ax.set_ylabel(graph.graph.get("axis", "z"))
+    for side in ("top", "right", "bottom"):
+        ax.spines[side].set_visible(False)
+
+
+def _draw_arcs(graph, ax, x, bow: float, highlight: set, faded: set, name: str) -> None:
+    """Every arc as a quadratic curve, parallel arcs bowed apart by ``bow``."""
+    from matplotlib.patches import FancyArrowPatch
+    from matplotlib.path import Path
+
     for u, v in sorted(set(graph.edges())):
         count = graph.number_of_edges(u, v)
         (x0, y0), (x1, y1) = (x[u], graph.nodes[u]["height"]), (x[v], graph.nodes[v]["height"])
         for k in range(count):
             offset = (k - (count - 1) / 2) * bow
             control = ((x0 + x1) / 2 + 2 * offset, (y0 + y1) / 2)
-            faded = (u, v, k) in faded_arcs
-            strong = (u, v, k) in highlight_arcs
+            grey = (u, v, k) in faded
+            strong = (u, v, k) in highlight
             arrow = FancyArrowPatch(
                 path=Path([(x0, y0), control, (x1, y1)], [Path.MOVETO, Path.CURVE3, Path.CURVE3]),
                 arrowstyle="-|>",
                 mutation_scale=8,
-                color="#bbbbbb" if faded else ("#d62728" if strong else "#444444"),
+                color="#bbbbbb" if grey else ("#d62728" if strong else "#444444"),
                 linewidth=2.4 if strong else 1.0,
-                linestyle="--" if faded else "-",
+                linestyle="--" if grey else "-",
                 zorder=1,
                 gid=f"{name}-arc-{u}-{v}-{k}",
             )
             ax.add_patch(arrow)
-            arcs += 1
+
+
+def _draw_nodes(graph, ax, x, size: float, highlight: set, faded: set, name: str) -> None:
+    """Every node at its height, coloured by kind."""
     for node, data in graph.nodes(data=True):
-        faded = node in faded_nodes
         ax.scatter(
             [x[node]],
             [data["height"]],
             s=size,
             zorder=3,
             gid=f"{name}-node-{node}",
-            color="#dddddd" if faded else COLOURS[data["kind"]],
-            edgecolors="#d62728" if node in highlight_nodes else "black",
-            linewidths=2.2 if node in highlight_nodes else 0.6,
+            color="#dddddd" if node in faded else COLOURS[data["kind"]],
+            edgecolors="#d62728" if node in highlight else "black",
+            linewidths=2.2 if node in highlight else 0.6,
         )
-    widest = max((graph.number_of_edges(u, v) for u, v in graph.edges()), default=1)
-    margin = 0.15 * spread + bow * max(1.0, (widest - 1) / 2 + 0.5)
-    ax.set_xlim(xs[0] - margin, xs[-1] + margin)
-    ax.set_ylim(min(heights) - 0.08 * h_span, max(heights) + 0.08 * h_span)
-    ax.set_xticks([])
-    ax.set_ylabel(graph.graph.get("axis", "z"))
-    for side in ("top", "right", "bottom"):
-        ax.spines[side].set_visible(False)
-    if title:
-        ax.set_title(title, fontsize=10)
-    if legend:
-        present = [k for k in KINDS if any(d == k for _, d in graph.nodes(data="kind"))]
-        handles = [
-            ax.scatter([], [], s=40, color=COLOURS[k], edgecolors="black", linewidths=0.6, label=k)
-            for k in present
-        ]
-        ax.legend(
-            handles=handles, loc="upper left", fontsize=7, frameon=False, bbox_to_anchor=(1.0, 1.0)
-        )
-    return DrawnGraph(n, arcs)
+
+
+def _legend(graph, ax) -> None:
+    present = [k for k in KINDS if any(d == k for _, d in graph.nodes(data="kind"))]
+    handles = [
+        ax.scatter([], [], s=40, color=COLOURS[k], edgecolors="black", linewidths=0.6, label=k)
+        for k in present
+    ]
+    ax.legend(
+        handles=handles, loc="upper left", fontsize=7, frameon=False, bbox_to_anchor=(1.0, 1.0)
+    )
+
+
+def drawn_counts(ax) -> tuple[int, int]:
+    """The nodes and arcs of Reeb graphs drawn on ``ax`` (counted by their gids)."""
+    nodes = sum("-node-" in (c.get_gid() or "") for c in ax.collections)
+    arcs = sum("-arc-" in (p.get_gid() or "") for p in ax.patches)
+    return nodes, arcs

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from reeb_scad.axes import AXES, plane_axes
+from reeb_scad.draw import axes
+
 LIGHT = np.array([0.4, -0.6, 0.7]) / np.linalg.norm([0.4, -0.6, 0.7])
 
 
 def to_view(points: np.ndarray, axis: int) -> np.ndarray:
     """Reorder coordinates so that the height axis is matplotlib's vertical (third) axis."""
-    order = [a for a in range(3) if a != axis] + [axis]
-    return points[..., order]
+    return points[..., [*plane_axes(axis), axis]]
 
 
 def _shade(normal: np.ndarray, base) -> tuple[float, float, float, float]:
@@ -25,7 +27,7 @@ def box_faces(lo: np.ndarray, hi: np.ndarray) -> list[tuple[np.ndarray, np.ndarr
     """The six faces of a box as (corners (4, 3), outward normal)."""
     faces = []
     for a in range(3):
-        b, c = [d for d in range(3) if d != a]
+        b, c = plane_axes(a)
         for side, value in ((-1, lo[a]), (1, hi[a])):
             quad = np.zeros((4, 3))
             quad[:, a] = value
@@ -37,10 +39,12 @@ def box_faces(lo: np.ndarray, hi: np.ndarray) -> list[tuple[np.ndarray, np.ndarr
     return faces
 
 
-def draw_boxes(boxes: np.ndarray, ax, axis: int, colours=None, alpha: float = 1.0) -> int:
-    """Draw each box's faces on a 3D axes; returns the number of boxes drawn."""
+def draw_boxes(boxes: np.ndarray, axis: int = 2, ax=None, *, colours=None, alpha: float = 1.0):
+    """Draw each box's faces, shaded, on 3D axes (new ones if ``ax`` is None); returns
+    the axes.  ``colours`` gives each box's colour."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+    ax = axes(ax, "3d")
     view = to_view(boxes, axis)
     polygons, colors = [], []
     for i, (lo, hi) in enumerate(view):
@@ -54,13 +58,15 @@ def draw_boxes(boxes: np.ndarray, ax, axis: int, colours=None, alpha: float = 1.
         )
     )
     _frame(ax, view.reshape(-1, 3), axis)
-    return len(boxes)
+    return ax
 
 
-def draw_mesh(vertices: np.ndarray, triangles: np.ndarray, ax, axis: int) -> int:
-    """Draw a triangle mesh with its edges; returns the number of triangles."""
+def draw_mesh(vertices: np.ndarray, triangles: np.ndarray, axis: int = 2, ax=None):
+    """Draw a triangle mesh with its edges on 3D axes (new ones if ``ax`` is None);
+    returns the axes."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+    ax = axes(ax, "3d")
     view = to_view(vertices, axis)
     tris = view[triangles]
     normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
@@ -70,13 +76,15 @@ def draw_mesh(vertices: np.ndarray, triangles: np.ndarray, ax, axis: int) -> int
         Poly3DCollection(list(tris), facecolors=colors, edgecolors="#222222", linewidths=0.3)
     )
     _frame(ax, view, axis)
-    return len(triangles)
+    return ax
 
 
-def draw_plane(ax, height: float, points: np.ndarray, axis: int) -> None:
-    """A translucent horizontal plane at ``height`` across the model's extent."""
+def draw_plane(height: float, points: np.ndarray, axis: int = 2, ax=None):
+    """A translucent horizontal plane at ``height`` across the extent of ``points``;
+    returns the 3D axes."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+    ax = axes(ax, "3d")
     view = to_view(points.reshape(-1, 3), axis)
     (u0, v0), (u1, v1) = view[:, :2].min(axis=0), view[:, :2].max(axis=0)
     pad = 0.1 * max(u1 - u0, v1 - v0, 1e-9)
@@ -94,6 +102,7 @@ def draw_plane(ax, height: float, points: np.ndarray, axis: int) -> None:
             linewidths=1.0,
         )
     )
+    return ax
 
 
 def _frame(ax, points: np.ndarray, axis: int) -> None:
@@ -102,7 +111,7 @@ def _frame(ax, points: np.ndarray, axis: int) -> None:
     ax.set_xlim(centre[0] - half, centre[0] + half)
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_zlim(centre[2] - half, centre[2] + half)
-    names = [a for a in "xyz" if a != "xyz"[axis]] + ["xyz"[axis]]
+    names = [AXES[a] for a in (*plane_axes(axis), axis)]
     ax.set_xlabel(names[0], labelpad=-12)
     ax.set_ylabel(names[1], labelpad=-12)
     ax.set_zlabel(names[2], labelpad=-12)

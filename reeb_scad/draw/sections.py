@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from reeb_scad.axes import plane_axes
+from reeb_scad.draw import axes
+
 PALETTE = [
     "#1f77b4",
     "#ff7f0e",
@@ -18,11 +21,15 @@ PALETTE = [
 ]
 
 
-def draw_section(boxes: np.ndarray, labels: dict[int, int], axis: int, ax, bounds, title=""):
-    """Draw the footprints of the boxes in ``labels`` (box -> component); returns components."""
+def draw_section(
+    boxes: np.ndarray, labels: dict[int, int], axis: int, bounds, title: str = "", ax=None
+):
+    """Draw the footprints of the boxes in ``labels`` (box -> component), one colour
+    per component, within ``bounds`` (see :func:`plane_bounds`); returns the axes."""
     from matplotlib.patches import Rectangle
 
-    plane = [a for a in range(3) if a != axis]
+    ax = axes(ax)
+    plane = list(plane_axes(axis))
     colour_of: dict[int, str] = {}
     for box, component in sorted(labels.items()):
         colour = colour_of.setdefault(component, PALETTE[len(colour_of) % len(PALETTE)])
@@ -47,9 +54,10 @@ def draw_section(boxes: np.ndarray, labels: dict[int, int], axis: int, ax, bound
     ax.set_yticks([])
     if title:
         ax.set_title(title, fontsize=8)
-    return len(colour_of)
+    return ax
 
 
 def plane_bounds(boxes: np.ndarray, axis: int):
-    plane = [a for a in range(3) if a != axis]
+    """The lower and upper corners of the boxes' footprints across ``axis``."""
+    plane = list(plane_axes(axis))
     return boxes[:, 0, plane].min(axis=0), boxes[:, 1, plane].max(axis=0)

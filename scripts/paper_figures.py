@@ -1,6 +1,6 @@
-"""The seed paper's figures, regenerated from its models, and a picture for any model.
+"""The seed paper's figures, regenerated from its models with the library.
 
-    python -m reeb_scad.draw.figures --models models --out figures
+    make figures      (or: python scripts/paper_figures.py --models models --out figures)
 
 writes figure1, figure8 and figure9 as PNG and SVG (and figure8's step table
 as text), and solid_vs_surface (a flat frame and a cup, height axis z).  The
@@ -10,18 +10,19 @@ paper's models use the height axis y.
 from __future__ import annotations
 
 import argparse
-import io
 import sys
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 from reeb_scad import api
-from reeb_scad.draw import pyplot
+from reeb_scad.axes import AXES, axis_index
+from reeb_scad.draw import new_figure, render
 from reeb_scad.draw.graph import draw_reeb_graph
 from reeb_scad.draw.model import draw_boxes, draw_mesh, draw_plane
-from reeb_scad.draw.sections import PALETTE, draw_section, plane_bounds
-from reeb_scad.model import AXES, Model
+from reeb_scad.draw.pictures import Drawing
+from reeb_scad.draw.sections import draw_section, plane_bounds
+from reeb_scad.model import Model
+from reeb_scad.readwrite import write_outputs
 from reeb_scad.text import number
 from reeb_scad.trace import describe_change, format_trace, trace_steps
 
@@ -39,61 +40,11 @@ GALLERY = [
 ]
 
 
-@dataclass
-class Figure:
-    figure: object  # matplotlib Figure
-    panels: dict  # what each panel drew, for checking
-
-
-def render(fig, fmt: str, dpi: int = 110) -> bytes:
-    """The figure as ``fmt`` bytes, the same bytes every time for the same drawing.
-
-    No creation date, and SVG ids made from a fixed salt instead of a random
-    one, so that regenerated figures differ only where the drawing does.
-    """
-    import matplotlib
-
-    buffer = io.BytesIO()
-    metadata = {"Date": None} if fmt in ("svg", "pdf") else None
-    with matplotlib.rc_context({"svg.hashsalt": "reeb-scad"}):
-        fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches="tight", metadata=metadata)
-    return buffer.getvalue()
-
-
-def model_and_graph(model: Model, graph, axis: int, title: str = "") -> Figure:
-    """The model in 3D beside its Reeb graph (what ``reeb-scad --png`` draws)."""
-    plt = pyplot()
-    fig = plt.figure(figsize=(10, 5))
-    ax3d = fig.add_subplot(1, 2, 1, projection="3d")
-    drawn_boxes = draw_boxes(model.boxes, ax3d, axis)
-    ax3d.set_title(title or "model", fontsize=10)
-    ax = fig.add_subplot(1, 2, 2)
-    drawn = draw_reeb_graph(graph, ax, title=_graph_title(graph))
-    return Figure(fig, {"boxes": drawn_boxes, "graph": drawn})
-
-
-def mesh_and_graph(mesh, graph, axis: int, title: str = "") -> Figure:
-    plt = pyplot()
-    fig = plt.figure(figsize=(10, 5))
-    ax3d = fig.add_subplot(1, 2, 1, projection="3d")
-    triangles = draw_mesh(mesh.vertices, mesh.triangles, ax3d, axis)
-    ax3d.set_title(title or "mesh", fontsize=10)
-    ax = fig.add_subplot(1, 2, 2)
-    drawn = draw_reeb_graph(graph, ax, title=_graph_title(graph))
-    return Figure(fig, {"triangles": triangles, "graph": drawn})
-
-
-def _graph_title(graph) -> str:
-    method = {"mesh-raw": "tri mesh, tie-broken"}.get(graph.graph["method"], graph.graph["method"])
-    return f"Reeb graph of {graph.graph['axis']} ({graph.graph['domain']}, {method})"
-
-
-def figure1(model: Model, axis: int) -> Figure:
+def figure1(model: Model, axis: int) -> Drawing:
     """CSG to Reeb graph, beside CSG to mesh to Reeb graph."""
     from reeb_scad.mesh.meshing import mesh_boxes
 
-    plt = pyplot()
-    fig = plt.figure(figsize=(11, 7))
+    fig = new_figure(figsize=(11, 7))
     grid = fig.add_gridspec(2, 3, width_ratios=[1, 1, 1.1])
     csg = api.reeb_graph(model, axis)
     meshed = mesh_boxes(model.boxes)
@@ -101,7 +52,7 @@ def figure1(model: Model, axis: int) -> Figure:
     panels = {}
     for row in range(2):
         ax = fig.add_subplot(grid[row, 0], projection="3d")
-        panels[f"model{row}"] = draw_boxes(model.boxes, ax, axis)
+        panels[f"model{row}"] = draw_boxes(model.boxes, axis, ax)
         ax.set_title("CSG model", fontsize=10)
     text = fig.add_subplot(grid[0, 1])
     text.axis("off")
@@ -113,7 +64,7 @@ def figure1(model: Model, axis: int) -> Figure:
     )
     text.text(0.5, 0.6, "sweep directly\nfrom the CSG", ha="center", fontsize=10)
     ax = fig.add_subplot(grid[1, 1], projection="3d")
-    panels["mesh"] = draw_mesh(meshed.mesh.vertices, meshed.mesh.triangles, ax, axis)
+    panels["mesh"] = draw_mesh(meshed.mesh.vertices, meshed.mesh.triangles, axis, ax)
     ax.set_title(f"mesh ({len(meshed.mesh.triangles)} triangles)", fontsize=10)
     panels["csg_graph"] = draw_reeb_graph(
         csg, fig.add_subplot(grid[0, 2]), title="Reeb graph from the CSG", name="csg"
@@ -122,15 +73,14 @@ def figure1(model: Model, axis: int) -> Figure:
         mesh_graph, fig.add_subplot(grid[1, 2]), title="Reeb graph from the mesh", name="mesh"
     )
     fig.suptitle("Figure 1: the Reeb graph computed directly from CSG, and through a mesh")
-    return Figure(fig, panels)
+    return Drawing(fig, panels)
 
 
-def figure8(model: Model, axis: int) -> tuple[Figure, str]:
+def figure8(model: Model, axis: int) -> tuple[Drawing, str]:
     """The sweep's walk: per critical height the plane, the sections below and above, the graph."""
-    plt = pyplot()
     steps = trace_steps(model, axis, labels=True)
     graph = api.reeb_graph(model, axis)
-    fig = plt.figure(figsize=(12, 2.6 * len(steps)))
+    fig = new_figure(figsize=(12, 2.6 * len(steps)))
     grid = fig.add_gridspec(len(steps), 4, width_ratios=[1, 0.8, 0.8, 1.2], top=_top(fig))
     bounds = plane_bounds(model.boxes, axis)
     panels = {"rows": len(steps), "components": []}
@@ -140,26 +90,19 @@ def figure8(model: Model, axis: int) -> tuple[Figure, str]:
             model.boxes[:, 1, axis] >= step.height
         )
         colours = ["#8fb3d9" if p else "#e0e0e0" for p in present]
-        draw_boxes(model.boxes, ax, axis, colours=colours, alpha=0.85)
-        draw_plane(ax, step.height, model.boxes, axis)
+        draw_boxes(model.boxes, axis, ax, colours=colours, alpha=0.85)
+        draw_plane(step.height, model.boxes, axis, ax)
         ax.set_title(f"step {row + 1}: {AXES[axis]} = {number(step.height)}", fontsize=9)
-        below = draw_section(
-            model.boxes,
-            step.labels_below,
-            axis,
-            fig.add_subplot(grid[row, 1]),
-            bounds,
-            f"just below: {step.below} component(s)",
+        for column, labels, count, where in (
+            (1, step.labels_below, step.below, "below"),
+            (2, step.labels_above, step.above, "above"),
+        ):
+            title = f"just {where}: {count} component(s)"
+            ax = fig.add_subplot(grid[row, column])
+            draw_section(model.boxes, labels, axis, bounds, title, ax)
+        panels["components"].append(
+            (len(set(step.labels_below.values())), len(set(step.labels_above.values())))
         )
-        above = draw_section(
-            model.boxes,
-            step.labels_above,
-            axis,
-            fig.add_subplot(grid[row, 2]),
-            bounds,
-            f"just above: {step.above} component(s)",
-        )
-        panels["components"].append((below, above))
         built = [v for v, d in graph.nodes(data=True) if d["height"] <= step.height]
         new = [v for v in built if graph.nodes[v]["height"] == step.height]
         arcs = list(graph.edges(keys=True))
@@ -176,10 +119,10 @@ def figure8(model: Model, axis: int) -> tuple[Figure, str]:
         )
     fig.suptitle("Figure 8: the sweep through the model, one row per critical height", y=1.0)
     table = format_trace(steps, axis, "Figure 8: steps of the sweep")
-    return Figure(fig, panels), table
+    return Drawing(fig, panels), table
 
 
-def figure9(models: dict[str, Model], axis: int) -> Figure:
+def figure9(models: dict[str, Model], axis: int) -> Drawing:
     """The gallery: each model, its tri-mesh result (tie-broken) and its CSG result."""
     fig, grid = _model_rows(models, axis, width=11, row_height=3.2)
     panels = {}
@@ -203,13 +146,13 @@ def figure9(models: dict[str, Model], axis: int) -> Figure:
             ),
         )
     fig.suptitle("Figure 9: the paper's models, the tri-mesh result and the CSG result", y=1.0)
-    return Figure(fig, panels)
+    return Drawing(fig, panels)
 
 
 SOLID_VS_SURFACE = ["frame_flat", "cup"]
 
 
-def solid_vs_surface(models: dict[str, Model], axis: int) -> Figure:
+def solid_vs_surface(models: dict[str, Model], axis: int) -> Drawing:
     """Each model beside its solid graph and its surface graph (both by the sweep)."""
     fig, grid = _model_rows(models, axis, width=12, row_height=3.4, wspace=0.45)
     panels = {}
@@ -228,18 +171,18 @@ def solid_vs_surface(models: dict[str, Model], axis: int) -> Figure:
             )
         )
     fig.suptitle("Solid and surface Reeb graphs: they differ where a cross-section has a hole")
-    return Figure(fig, panels)
+    return Drawing(fig, panels)
 
 
 def _model_rows(models: dict[str, Model], axis: int, *, width, row_height, **grid_options):
     """A figure with a row per model: the model in 3D, then room for two graphs."""
-    fig = pyplot().figure(figsize=(width, row_height * len(models)))
+    fig = new_figure(figsize=(width, row_height * len(models)))
     grid = fig.add_gridspec(
         len(models), 3, width_ratios=[0.9, 1.1, 1.1], top=_top(fig), **grid_options
     )
     for row, (name, model) in enumerate(models.items()):
         ax = fig.add_subplot(grid[row, 0], projection="3d")
-        draw_boxes(model.boxes, ax, axis)
+        draw_boxes(model.boxes, axis, ax)
         ax.set_title(name, fontsize=10)
     return fig, grid
 
@@ -249,12 +192,9 @@ def _top(fig) -> float:
     return 1 - 0.6 / fig.get_figheight()
 
 
-def write(figure: Figure, stem: Path) -> list[Path]:
-    from reeb_scad.readwrite import write_outputs
-
+def write(drawing: Drawing, stem: Path) -> list[Path]:
     paths = [stem.with_suffix(".png"), stem.with_suffix(".svg")]
-    write_outputs([(str(p), render(figure.figure, p.suffix[1:])) for p in paths])
-    pyplot().close(figure.figure)
+    write_outputs([(str(p), render(drawing.figure, p.suffix[1:])) for p in paths])
     return paths
 
 
@@ -265,7 +205,7 @@ def main(argv=None) -> int:
     parser.add_argument("--only", choices=("1", "8", "9", "surface"), action="append")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    axis = AXES.index("y")
+    axis = axis_index("y")
     wanted = args.only or ["1", "8", "9", "surface"]
     written: list[Path] = []
     start = time.perf_counter()
@@ -282,22 +222,12 @@ def main(argv=None) -> int:
         written += write(figure9(models, axis), args.out / "figure9")
     if "surface" in wanted:
         models = {name: api.load(args.models / f"{name}.scad") for name in SOLID_VS_SURFACE}
-        written += write(solid_vs_surface(models, AXES.index("z")), args.out / "solid_vs_surface")
+        written += write(solid_vs_surface(models, axis_index("z")), args.out / "solid_vs_surface")
     for path in written:
         print(path, file=sys.stderr)
     print(f"{len(written)} files in {time.perf_counter() - start:.1f} s", file=sys.stderr)
     return 0
 
-
-__all__ = [
-    "PALETTE",
-    "figure1",
-    "figure8",
-    "figure9",
-    "main",
-    "model_and_graph",
-    "solid_vs_surface",
-]
 
 if __name__ == "__main__":
     sys.exit(main())
