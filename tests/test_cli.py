@@ -264,7 +264,8 @@ def test_usage_errors_for_mesh_options(torus):
 @pytest.mark.parametrize("domain", ["solid", "surface"])
 def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path, domain):
     from reeb_scad import cli
-    from reeb_scad.sweep import solid, surface
+    from reeb_scad.sweep import solid
+    from reeb_scad.sweep.surface import sweep as surface
 
     monkeypatch.setattr(cli, "PROGRESS_AFTER", 0.0)
     monkeypatch.setattr(cli, "PROGRESS_PERIOD", 0.0)

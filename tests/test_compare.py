@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 from conftest import MODELS, run_cli
+from paper_figures import GALLERY  # the paper's ten models
 
 import reeb_scad
 from reeb_scad.compare import compare, format_comparison
-from reeb_scad.draw.figures import GALLERY  # the paper's ten models
 from reeb_scad.model import Model
 
 

@@ -144,7 +144,9 @@ def test_small_cases(name):
 
 def test_edge_contact_warns_with_both_positions(models_dir):
     graph = reeb_scad.reeb_graph(reeb_scad.load(models_dir / "edge_contact.scad"))
-    (warning,) = graph.graph["warnings"]
+    (diagnostic,) = graph.graph["warnings"]
+    assert (diagnostic.pos.line, diagnostic.pos.column) == (2, 1)
+    warning = str(diagnostic)
     assert warning.startswith(f"{models_dir / 'edge_contact.scad'}:2:1: warning: ")
     assert f"{models_dir / 'edge_contact.scad'}:3:22" in warning
     assert "edge" in warning
@@ -153,7 +155,7 @@ def test_edge_contact_warns_with_both_positions(models_dir):
 def test_corner_contact_warns():
     graph = reeb_scad.reeb_graph(np.array(CASES["sharing only a corner"][0], float))
     (warning,) = graph.graph["warnings"]
-    assert "box 0 and box 1 touch only at a corner" in warning
+    assert "box 0 and box 1 touch only at a corner" in str(warning)
 
 
 def test_bridged_edge_contact_does_not_warn():
@@ -173,4 +175,4 @@ def test_edge_contact_apart_in_part_of_its_range_warns():
     ]
     graph = reeb_scad.reeb_graph(np.array(boxes, float))
     (warning,) = graph.graph["warnings"]
-    assert "z=0.5" in warning
+    assert "z=0.5" in str(warning)

@@ -24,8 +24,8 @@ from reeb_scad.contacts import touching_pairs
 from reeb_scad.graph import component_count, loop_count
 from reeb_scad.mesh.meshing import mesh_boxes
 from reeb_scad.sections import find_hole
-from reeb_scad.sweep import surface as surface_sweep
-from reeb_scad.sweep.boundary import Boundary
+from reeb_scad.sweep.surface import sweep as surface_sweep
+from reeb_scad.sweep.surface.boundary import Boundary
 
 MIN, MAX, JOIN, SPLIT, SADDLE = "min", "max", "join", "split", "saddle"
 AXIS = st.integers(0, 2)

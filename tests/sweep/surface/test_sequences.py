@@ -3,7 +3,7 @@
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reeb_scad.sweep.sequences import (
+from reeb_scad.sweep.surface.sequences import (
     Node,
     at,
     build,

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from reeb_scad.sweep.window import window_level, window_levels
+from reeb_scad.sweep.surface.window import window_level, window_levels
 
 NONE = np.empty((0, 2, 2))
 SQUARE = np.array([[[0, 0], [1, 1]]], float)

@@ -1,13 +1,14 @@
 """Evaluation to boxes: OpenSCAD 2021.01's semantics, exact arithmetic, and errors.
 
 The fallback table was measured with the OpenSCAD 2021.01 binary; the same
-cases are cross-checked against that binary in test_openscad_evaluation.
+cases are cross-checked against that binary in crosschecks/test_openscad_evaluation.
 """
 
 from fractions import Fraction
 
 import numpy as np
 import pytest
+from fallbacks import FALLBACKS
 from hypothesis import given, settings
 from strategies import exact_boxes, to_array, to_scad
 
@@ -24,53 +25,6 @@ def warnings(text):
 
 
 UNIT = [[0, 0, 0], [1, 1, 1]]
-
-# source -> boxes OpenSCAD 2021.01 makes of it, and whether it warns
-FALLBACKS = {
-    "cube();": ([UNIT], False),
-    "cube(2);": ([[[0, 0, 0], [2, 2, 2]]], False),
-    "cube([1, 2, 3]);": ([[[0, 0, 0], [1, 2, 3]]], False),
-    "cube(size=[1, 2, 3], center=true);": ([[[-0.5, -1, -1.5], [0.5, 1, 1.5]]], False),
-    "cube(2, true);": ([[[-1, -1, -1], [1, 1, 1]]], False),
-    "cube(center=1);": ([UNIT], False),
-    'cube(center="true");': ([UNIT], False),
-    "cube(size=undef);": ([UNIT], False),
-    'cube([2, "a", 3]);': ([[[0, 0, 0], [2, 1, 1]]], True),
-    "cube([1, 2, true]);": ([[[0, 0, 0], [1, 2, 1]]], True),
-    "cube([undef, 2, 3]);": ([UNIT], True),
-    "cube([2, 3]);": ([UNIT], True),
-    "cube([1, 2, 3, 4]);": ([UNIT], True),
-    'cube("x");': ([UNIT], True),
-    "cube(true);": ([UNIT], True),
-    "cube([1, [2], 3]);": ([UNIT], True),
-    "cube(-[1, 2, 3]); cube(1);": ([UNIT], True),
-    "cube(+[1, 2, 3]);": ([[[0, 0, 0], [1, 2, 3]]], False),
-    "cube(-(-2));": ([[[0, 0, 0], [2, 2, 2]]], False),
-    "cube(foo=1);": ([UNIT], True),
-    "cube(1, true, 3);": ([[[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]]], True),
-    "cube(size=2, 3);": ([[[0, 0, 0], [3, 3, 3]]], False),
-    "cube(2, size=3);": ([[[0, 0, 0], [3, 3, 3]]], True),
-    "cube(size=[1,2,3], center=true, center=false);": ([[[0, 0, 0], [1, 2, 3]]], True),
-    "cube(1) cube(2);": ([UNIT], True),
-    "translate([1, 2]) cube();": ([[[1, 2, 0], [2, 3, 1]]], False),
-    "translate(v=[1, 2, 3]) cube();": ([[[1, 2, 3], [2, 3, 4]]], False),
-    'translate(["a", 1]) cube();': ([UNIT], True),
-    "translate([1, true]) cube();": ([UNIT], True),
-    "translate([1, 2, 3, 4]) cube();": ([UNIT], True),
-    "translate(5) cube();": ([UNIT], True),
-    'translate([1, "a", 2]) cube();': ([UNIT], True),
-    "translate() cube();": ([UNIT], True),
-    "translate(x=1) cube();": ([UNIT], True),
-    "translate([1, 2], 5) cube();": ([[[1, 2, 0], [2, 3, 1]]], True),
-    "translate([1, 2, 3], v=[4, 5, 6]) cube();": ([[[4, 5, 6], [5, 6, 7]]], True),
-    "union(1) cube();": ([UNIT], False),
-    "translate([1, 2]) translate([0.5, 0, 1]) cube(center=true);": (
-        [[[1, 1.5, 0.5], [2, 2.5, 1.5]]],
-        False,
-    ),
-    "cube(0); cube(1);": ([UNIT], True),
-    "cube([1, -1, 1]); cube(1);": ([UNIT], True),
-}
 
 
 @pytest.mark.parametrize("source", sorted(FALLBACKS))

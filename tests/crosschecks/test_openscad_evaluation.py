@@ -5,10 +5,10 @@ from fractions import Fraction
 import numpy as np
 import pytest
 from conftest import MODELS
+from fallbacks import FALLBACKS
 from hypothesis import HealthCheck, given, settings
 from openscad import csg_boxes, export, openscad, same_boxes
 from strategies import exact_boxes, to_array, to_scad
-from test_evaluate import FALLBACKS
 
 import reeb_scad
 

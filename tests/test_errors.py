@@ -1,0 +1,56 @@
+"""The error hierarchy: one kind per thing that can go wrong, all ReebScadErrors."""
+
+import pytest
+
+import reeb_scad
+from reeb_scad.errors import (
+    BadValueError,
+    Diagnostic,
+    InputFileError,
+    OutputFileError,
+    ReebScadError,
+    ScadSyntaxError,
+    SourcePos,
+    UnsupportedError,
+)
+from reeb_scad.readwrite import write_outputs
+
+
+@pytest.mark.parametrize(
+    "source, kind",
+    [
+        ("cube(1", ScadSyntaxError),
+        ("cube(1);;)", ScadSyntaxError),
+        ("sphere(1);", UnsupportedError),
+        ("x = 1;", UnsupportedError),
+        ("cube(1e999);", BadValueError),
+        ("cube(0);", BadValueError),
+    ],
+)
+def test_each_kind_of_bad_program(source, kind):
+    with pytest.raises(kind) as caught:
+        reeb_scad.parse(source, "m.scad")
+    assert isinstance(caught.value, ReebScadError)
+    assert str(caught.value).startswith("m.scad:")
+
+
+def test_unreadable_input(tmp_path):
+    with pytest.raises(InputFileError, match="cannot read the file"):
+        reeb_scad.load(tmp_path / "missing.scad")
+    bad = tmp_path / "bad.scad"
+    bad.write_bytes(b"cube(1);\n\xff")
+    with pytest.raises(InputFileError) as caught:
+        reeb_scad.load(bad)
+    assert str(caught.value) == f"{bad}:2:1: error: invalid UTF-8 byte 0xff"
+
+
+def test_unwritable_output(tmp_path):
+    with pytest.raises(OutputFileError, match="cannot write the output"):
+        write_outputs([(str(tmp_path / "missing" / "g.json"), b"{}")])
+
+
+def test_diagnostics_print_as_warnings_or_strict_errors():
+    warning = Diagnostic("cube has no volume", SourcePos("m.scad", 2, 5))
+    assert str(warning) == "m.scad:2:5: warning: cube has no volume"
+    assert warning.as_error() == "m.scad:2:5: error: cube has no volume [--strict]"
+    assert str(Diagnostic("no position", file="m.scad")) == "m.scad: warning: no position"
