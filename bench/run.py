@@ -160,9 +160,16 @@ def main() -> None:
     parser.add_argument("--families", nargs="+", default=list(FAMILIES))
     parser.add_argument("--max-n", type=int, default=SIZES[-1])
     parser.add_argument("--out", type=Path, default=HERE)
+    parser.add_argument(
+        "--methods", nargs="+", choices=METHODS, default=METHODS, help="a subset, in table order"
+    )
+    parser.add_argument(
+        "--no-cli", action="store_true", help="skip the CLI on a file of 10^5 cube statements"
+    )
     args = parser.parse_args()
-    methods = [m for m in METHODS if available(m)]
-    missing = [m for m in METHODS if m not in methods]
+    wanted = [m for m in METHODS if m in args.methods]
+    methods = [m for m in wanted if available(m)]
+    missing = [m for m in wanted if m not in methods]
     results: dict[tuple[str, str, int], dict] = {}
     warm = warm_memory(WARM_GB)
     print(f"bench: {WARM_GB} GB of memory touched once in {warm:.1f} s", file=sys.stderr)
@@ -183,7 +190,8 @@ def main() -> None:
                 else:
                     history.append((n, LIMIT * 10))
     with tempfile.TemporaryDirectory() as tmp:
-        end_to_end = cli_end_to_end(100_000, Path(tmp)) if args.max_n >= 100_000 else None
+        long_enough = args.max_n >= 100_000 and not args.no_cli
+        end_to_end = cli_end_to_end(100_000, Path(tmp)) if long_enough else None
     print(f"bench: {time.perf_counter() - started:.0f} s", file=sys.stderr)
     report = format_report(results, methods, missing, end_to_end, args.families)
     (args.out / "results.md").write_text(report)
