@@ -1,10 +1,16 @@
 """The OpenSCAD syntax tree as plain dataclasses; every node keeps its position.
 
-Statements are :class:`Call` (any module call, ``cube`` or ``sphere`` alike),
-:class:`Block`, and :class:`Unsupported` for constructs that parse but are
-outside the subset reeb-scad evaluates (assignments, definitions, ``if``,
-modifiers, ``include``).  Expressions are literals, :class:`Vector`,
-:class:`Negate` / :class:`Plus`, and :class:`Unsupported` for the rest.
+The tree says what was written, never what it means: the parser makes one
+node per construct of the OpenSCAD 2021.01 language, and the evaluator
+decides what each does (or that reeb-scad does not evaluate it yet).
+
+Statements are :class:`ModuleCall` (any module instantiation: ``cube``,
+``translate``, a user's module, ``for`` and ``echo`` alike), :class:`Modifier`
+(``! # % *``), :class:`IfElse`, :class:`Block`, :class:`Assignment`,
+:class:`ModuleDef`, :class:`FunctionDef`, :class:`Include` and :class:`Use`.
+Expressions are literals, :class:`Variable`, :class:`Vector` (whose items may
+be list comprehensions), :class:`Range`, operators, calls, indexing, member
+access, ``let``/``assert``/``echo`` expressions and function literals.
 """
 
 from __future__ import annotations
@@ -13,6 +19,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from reeb_scad.errors import SourcePos
+
+# -- expressions -------------------------------------------------------------------
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -40,8 +48,26 @@ class Undef:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
+class Variable:
+    name: str
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
 class Vector:
-    items: tuple[Expr, ...]
+    """``[a, b, ...]``: items are expressions or list-comprehension elements."""
+
+    items: tuple[Expr | Comprehension, ...]
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Range:
+    """``[start : end]`` or ``[start : step : end]``."""
+
+    start: Expr
+    step: Expr | None
+    end: Expr
     pos: SourcePos
 
 
@@ -58,11 +84,137 @@ class Plus:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class Unsupported:
-    """A construct that parses but that reeb-scad does not evaluate."""
-
-    what: str  # a singular noun phrase: "a variable ('x')", "the '+' operator"
+class Not:
+    operand: Expr
     pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Binary:
+    """``left op right``; ``op`` as written (``+``, ``==``, ``&&``, ``^``, ...)."""
+
+    op: str
+    left: Expr
+    right: Expr
+    pos: SourcePos  # the operator's
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Ternary:
+    condition: Expr
+    then: Expr
+    otherwise: Expr
+    pos: SourcePos  # the '?'
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class FunctionCall:
+    """``callee(arguments)``: the callee is any expression (usually a name)."""
+
+    callee: Expr
+    arguments: tuple[Argument, ...]
+    pos: SourcePos  # the '('
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Index:
+    target: Expr
+    index: Expr
+    pos: SourcePos  # the '['
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Member:
+    """``target.name`` (``v.x``, ``v.y``, ``v.z``)."""
+
+    target: Expr
+    name: str
+    pos: SourcePos  # the '.'
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Let:
+    """``let (assignments) body``."""
+
+    arguments: tuple[Argument, ...]
+    body: Expr
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Assert:
+    """``assert (arguments) body``; the body may be absent."""
+
+    arguments: tuple[Argument, ...]
+    body: Expr | None
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Echo:
+    """``echo (arguments) body``; the body may be absent."""
+
+    arguments: tuple[Argument, ...]
+    body: Expr | None
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class FunctionLiteral:
+    """``function (parameters) body``."""
+
+    parameters: tuple[Parameter, ...]
+    body: Expr
+    pos: SourcePos
+
+
+# -- list comprehensions (elements of a vector) ----------------------------------------
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ForElement:
+    """``for (i = ..., j = ...) body``."""
+
+    arguments: tuple[Argument, ...]
+    body: Expr | Comprehension
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ForCElement:
+    """``for (init; condition; update) body``, the C-style loop."""
+
+    init: tuple[Argument, ...]
+    condition: Expr
+    update: tuple[Argument, ...]
+    body: Expr | Comprehension
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class IfElement:
+    """``if (condition) then`` or ``if (condition) then else otherwise``."""
+
+    condition: Expr
+    then: Expr | Comprehension
+    otherwise: Expr | Comprehension | None
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class EachElement:
+    body: Expr | Comprehension
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class LetElement:
+    arguments: tuple[Argument, ...]
+    body: Comprehension
+    pos: SourcePos
+
+
+# -- arguments and parameters ------------------------------------------------------------
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -73,8 +225,22 @@ class Argument:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
-class Call:
-    """A module call such as ``translate([1, 0, 0]) cube(2);``."""
+class Parameter:
+    name: str
+    default: Expr | None
+    pos: SourcePos
+
+
+# -- statements ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ModuleCall:
+    """A module instantiation such as ``translate([1, 0, 0]) cube(2);``.
+
+    ``children`` are the statements of its child statement: module
+    instantiations, assignments and blocks (none for ``cube(2);``).
+    """
 
     name: str
     arguments: tuple[Argument, ...]
@@ -83,13 +249,102 @@ class Call:
 
 
 @dataclass(frozen=True, slots=True, eq=False)
+class Modifier:
+    """``!`` (root), ``#`` (highlight), ``%`` (background) or ``*`` (disable)."""
+
+    kind: str
+    statement: Statement
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class IfElse:
+    condition: Expr
+    then: tuple[Statement, ...]
+    otherwise: tuple[Statement, ...] | None  # None: no else
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
 class Block:
+    """``{ ... }``: groups statements; it makes no scope of its own."""
+
     body: tuple[Statement, ...]
     pos: SourcePos
 
 
-Expr = Number | String | Bool | Undef | Vector | Negate | Plus | Unsupported
-Statement = Call | Block | Unsupported
+@dataclass(frozen=True, slots=True, eq=False)
+class Assignment:
+    name: str
+    value: Expr
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ModuleDef:
+    name: str
+    parameters: tuple[Parameter, ...]
+    body: tuple[Statement, ...]
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class FunctionDef:
+    name: str
+    parameters: tuple[Parameter, ...]
+    body: Expr
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Include:
+    """``include <path>``: the file's text stands in place of the statement."""
+
+    path: str
+    pos: SourcePos
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Use:
+    """``use <path>``: the file's modules and functions become visible."""
+
+    path: str
+    pos: SourcePos
+
+
+Expr = (
+    Number
+    | String
+    | Bool
+    | Undef
+    | Variable
+    | Vector
+    | Range
+    | Negate
+    | Plus
+    | Not
+    | Binary
+    | Ternary
+    | FunctionCall
+    | Index
+    | Member
+    | Let
+    | Assert
+    | Echo
+    | FunctionLiteral
+)
+Comprehension = ForElement | ForCElement | IfElement | EachElement | LetElement
+Statement = (
+    ModuleCall
+    | Modifier
+    | IfElse
+    | Block
+    | Assignment
+    | ModuleDef
+    | FunctionDef
+    | Include
+    | Use
+)
 
 
 @dataclass(frozen=True, slots=True, eq=False)

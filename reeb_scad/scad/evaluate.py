@@ -49,9 +49,9 @@ class _Evaluator:
             statement, offset = stack.pop()
             if isinstance(statement, ast.Block):
                 stack.extend((child, offset) for child in reversed(statement.body))
-            elif isinstance(statement, ast.Unsupported):
+            elif not isinstance(statement, ast.ModuleCall):
                 raise UnsupportedError(
-                    f"{statement.what} is not supported ({SUPPORTED})", statement.pos
+                    f"{_statement_name(statement)} is not supported ({SUPPORTED})", statement.pos
                 )
             elif statement.name == "cube":
                 self.cube(statement, offset)
@@ -70,7 +70,7 @@ class _Evaluator:
 
     # -- arguments -----------------------------------------------------------------
 
-    def bind(self, call: ast.Call, parameters: tuple[str, ...]) -> dict[str, Value]:
+    def bind(self, call: ast.ModuleCall, parameters: tuple[str, ...]) -> dict[str, Value]:
         """Match arguments to parameters as OpenSCAD 2021.01 does.
 
         Positional arguments fill parameters in order and silently replace an
@@ -125,12 +125,13 @@ class _Evaluator:
         if isinstance(expr, ast.Plus):
             return self._value(expr.operand)
         raise UnsupportedError(
-            f"{expr.what} is not supported ({SUPPORTED}, with literal arguments)", expr.pos
+            f"{_expression_name(expr)} is not supported ({SUPPORTED}, with literal arguments)",
+            expr.pos,
         )
 
     # -- modules ----------------------------------------------------------------------
 
-    def translation(self, call: ast.Call) -> tuple[Fraction, ...]:
+    def translation(self, call: ast.ModuleCall) -> tuple[Fraction, ...]:
         v = self.bind(call, ("v",)).get("v")
         if isinstance(v, tuple) and len(v) == 2:
             if all(_is_number(c) for c in v):
@@ -151,7 +152,7 @@ class _Evaluator:
         )
         return _ZERO3
 
-    def cube(self, call: ast.Call, offset: tuple[Fraction, ...]) -> None:
+    def cube(self, call: ast.ModuleCall, offset: tuple[Fraction, ...]) -> None:
         bound = self.bind(call, ("size", "center"))
         if call.children:
             self.warn("module cube() does not support child modules; they are ignored", call.pos)
@@ -217,6 +218,52 @@ class _Evaluator:
             if not len(boxes):
                 raise BadValueError("the model has no geometry", file=self.file)
         return Model(boxes, tuple(sources), tuple(self.warnings), self.file)
+
+
+def _statement_name(statement: ast.Statement) -> str:
+    """A statement the subset does not evaluate, as a noun phrase for messages."""
+    if isinstance(statement, ast.Assignment):
+        return f"an assignment to '{statement.name}'"
+    if isinstance(statement, ast.Modifier):
+        return f"the '{statement.kind}' modifier"
+    return _STATEMENTS[type(statement)]
+
+
+_STATEMENTS = {
+    ast.ModuleDef: "a module definition",
+    ast.FunctionDef: "a function definition",
+    ast.IfElse: "an if statement",
+    ast.Include: "include/use",
+    ast.Use: "include/use",
+}
+
+
+def _expression_name(expr) -> str:
+    """An expression the subset does not evaluate, as a noun phrase for messages."""
+    if isinstance(expr, ast.Variable):
+        return f"a variable ('{expr.name}')"
+    if isinstance(expr, ast.Binary):
+        return f"the '{expr.op}' operator"
+    return _EXPRESSIONS[type(expr)]
+
+
+_EXPRESSIONS = {
+    ast.Ternary: "the '?:' operator",
+    ast.Not: "the '!' operator",
+    ast.FunctionCall: "a function call",
+    ast.Index: "indexing",
+    ast.Member: "member access",
+    ast.Range: "a range",
+    ast.Let: "a let expression",
+    ast.Assert: "an assert expression",
+    ast.Echo: "an echo expression",
+    ast.FunctionLiteral: "a function literal",
+    ast.ForElement: "a list comprehension",
+    ast.ForCElement: "a list comprehension",
+    ast.IfElement: "a list comprehension",
+    ast.EachElement: "a list comprehension",
+    ast.LetElement: "a list comprehension",
+}
 
 
 def _is_number(value: Value) -> bool:

@@ -55,21 +55,40 @@ def parse_number(text: str) -> Fraction | None:
 _DOUBLE_MAX = Fraction(1.7976931348623157e308)
 
 
+_ESCAPES = {"n": "\n", "t": "\t", "r": "\r", '"': '"', "\\": "\\"}
+_HEX_ESCAPE = re.compile(r"x[0-7][0-9a-fA-F]|u[0-9a-fA-F]{4}|U[0-9a-fA-F]{6}")
+
+
 def _unescape(body: str) -> str:
+    """A string literal's text as OpenSCAD reads it: ``\\n \\t \\r \\" \\\\``,
+    ``\\xHH`` (00 to 7F), ``\\uHHHH`` and ``\\UHHHHHH``; any other escaped
+    character stands for itself."""
+    if "\\" not in body:
+        return body
     out: list[str] = []
-    chars = iter(body)
-    escapes = {"n": "\n", "t": "\t", "r": "\r", '"': '"', "\\": "\\"}
-    for ch in chars:
-        if ch == "\\":
-            nxt = next(chars, "")
-            out.append(escapes.get(nxt, "\\" + nxt))
+    at = 0
+    while True:
+        slash = body.find("\\", at)
+        if slash < 0:
+            out.append(body[at:])
+            return "".join(out)
+        out.append(body[at:slash])
+        code = _HEX_ESCAPE.match(body, slash + 1)
+        if code is not None:
+            value = int(code.group()[1:], 16)
+            out.append(chr(value) if value <= 0x10FFFF else "\ufffd")
+            at = code.end()
         else:
-            out.append(ch)
-    return "".join(out)
+            nxt = body[slash + 1 : slash + 2]
+            out.append(_ESCAPES.get(nxt, nxt))
+            at = slash + 2
 
 
 class _Builder(Transformer):
-    """Builds AST nodes as the parser reduces rules (inline Transformer)."""
+    """Builds AST nodes as the parser reduces rules (inline Transformer).
+
+    Syntax only: each callback makes the node of what was written.
+    """
 
     def __init__(self) -> None:
         super().__init__()
@@ -78,16 +97,11 @@ class _Builder(Transformer):
     def _pos(self, token: Token) -> SourcePos:
         return SourcePos(self.file, token.line, token.column)
 
-    def _statements(self, items) -> tuple[ast.Statement, ...]:
-        out = []
-        for item in items:
-            if isinstance(item, Token):
-                if item.type == "USE":
-                    out.append(ast.Unsupported("include/use", self._pos(item)))
-                # LBRACE and other punctuation carry no meaning here.
-            elif item is not None:
-                out.append(item)
-        return tuple(out)
+    @staticmethod
+    def _statements(items) -> tuple[ast.Statement, ...]:
+        return tuple(i for i in items if i is not None and not isinstance(i, Token))
+
+    # -- statements ------------------------------------------------------------------
 
     def start(self, items):
         return ast.Program(self._statements(items), self.file)
@@ -98,33 +112,45 @@ class _Builder(Transformer):
     def block(self, items):
         return ast.Block(self._statements(items[1:]), self._pos(items[0]))
 
-    def call(self, items):
-        name, arguments, child = items
-        if child is None:
-            children: tuple[ast.Statement, ...] = ()
-        elif isinstance(child, ast.Block):
-            children = child.body
-        else:
-            children = (child,)
-        return ast.Call(str(name), arguments or (), children, self._pos(name))
+    child_block = block
 
-    def modifier(self, items):
-        return ast.Unsupported(f"the '{items[0]}' modifier", self._pos(items[0]))
+    def include(self, items):
+        return ast.Include(_path_of(items[0]), self._pos(items[0]))
 
-    def if_stmt(self, items):
-        return ast.Unsupported("an if statement", self._pos(items[0]))
+    def use(self, items):
+        return ast.Use(_path_of(items[0]), self._pos(items[0]))
 
     def assignment(self, items):
-        return ast.Unsupported(f"an assignment to '{items[0]}'", self._pos(items[0]))
+        name, value = items
+        return ast.Assignment(str(name), value, self._pos(name))
 
     def module_def(self, items):
-        return ast.Unsupported("a module definition", self._pos(items[0]))
+        keyword, name, *parameters, body = items
+        return ast.ModuleDef(str(name), tuple(parameters), _body(body), self._pos(keyword))
 
     def function_def(self, items):
-        return ast.Unsupported("a function definition", self._pos(items[0]))
+        keyword, name, *parameters, body = items
+        return ast.FunctionDef(str(name), tuple(parameters), body, self._pos(keyword))
 
-    def arguments(self, items):
-        return tuple(items)
+    def modifier(self, items):
+        kind, statement = items
+        return ast.Modifier(str(kind), statement, self._pos(kind))
+
+    def call(self, items):
+        name, *arguments, child = items
+        return ast.ModuleCall(str(name), tuple(arguments), _body(child), self._pos(name))
+
+    def if_stmt(self, items):
+        keyword, condition, then = items
+        return ast.IfElse(condition, _body(then), None, self._pos(keyword))
+
+    def if_else(self, items):
+        keyword, condition, then, _, otherwise = items
+        return ast.IfElse(condition, _body(then), _body(otherwise), self._pos(keyword))
+
+    def parameter(self, items):
+        name, default = items
+        return ast.Parameter(str(name), default, self._pos(name))
 
     def positional(self, items):
         return ast.Argument(None, items[0], items[0].pos)
@@ -132,17 +158,31 @@ class _Builder(Transformer):
     def named(self, items):
         return ast.Argument(str(items[0]), items[1], self._pos(items[0]))
 
-    def parameters(self, items):
-        return None
+    # -- expressions -----------------------------------------------------------------
 
-    def parameter(self, items):
-        return None
+    def function_literal(self, items):
+        keyword, *parameters, body = items
+        return ast.FunctionLiteral(tuple(parameters), body, self._pos(keyword))
 
     def ternary(self, items):
-        return ast.Unsupported("the '?:' operator", self._pos(items[1]))
+        condition, mark, then, otherwise = items
+        return ast.Ternary(condition, then, otherwise, self._pos(mark))
+
+    def let_expr(self, items):
+        keyword, *arguments, body = items
+        return ast.Let(tuple(arguments), body, self._pos(keyword))
+
+    def assert_expr(self, items):
+        keyword, *arguments, body = items
+        return ast.Assert(tuple(arguments), body, self._pos(keyword))
+
+    def echo_expr(self, items):
+        keyword, *arguments, body = items
+        return ast.Echo(tuple(arguments), body, self._pos(keyword))
 
     def binary(self, items):
-        return ast.Unsupported(f"the '{items[1]}' operator", self._pos(items[1]))
+        left, op, right = items
+        return ast.Binary(str(op), left, right, self._pos(op))
 
     def negate(self, items):
         return ast.Negate(items[1], self._pos(items[0]))
@@ -150,17 +190,20 @@ class _Builder(Transformer):
     def plus(self, items):
         return ast.Plus(items[1], self._pos(items[0]))
 
-    def unsupported_not(self, items):
-        return ast.Unsupported("the '!' operator", self._pos(items[0]))
+    def logical_not(self, items):
+        return ast.Not(items[1], self._pos(items[0]))
 
     def function_call(self, items):
-        return ast.Unsupported("a function call", self._pos(items[1]))
+        callee, paren, *arguments = items
+        return ast.FunctionCall(callee, tuple(arguments), self._pos(paren))
 
     def index(self, items):
-        return ast.Unsupported("indexing", self._pos(items[1]))
+        target, bracket, index = items
+        return ast.Index(target, index, self._pos(bracket))
 
     def member(self, items):
-        return ast.Unsupported("member access", self._pos(items[1]))
+        target, dot, name = items
+        return ast.Member(target, str(name), self._pos(dot))
 
     def number(self, items):
         token = items[0]
@@ -179,7 +222,7 @@ class _Builder(Transformer):
         return ast.Undef(self._pos(items[0]))
 
     def variable(self, items):
-        return ast.Unsupported(f"a variable ('{items[0]}')", self._pos(items[0]))
+        return ast.Variable(str(items[0]), self._pos(items[0]))
 
     def number_vector(self, items):
         """A vector of number literals lexed as one token: its items, with their positions."""
@@ -204,11 +247,58 @@ class _Builder(Transformer):
         return SourcePos(self.file, token.line + newlines, offset - text.rfind("\n", 0, offset))
 
     def vector(self, items):
-        values = tuple(i for i in items[1:] if i is not None and not isinstance(i, Token))
-        return ast.Vector(values, self._pos(items[0]))
+        return ast.Vector(tuple(items[1:]), self._pos(items[0]))
 
     def range(self, items):
-        return ast.Unsupported("a range", self._pos(items[0]))
+        bracket, start, end = items
+        return ast.Range(start, None, end, self._pos(bracket))
+
+    def range_step(self, items):
+        bracket, start, step, end = items
+        return ast.Range(start, step, end, self._pos(bracket))
+
+    # -- list comprehensions ---------------------------------------------------------
+
+    def lc_for(self, items):
+        keyword, *arguments, body = items
+        return ast.ForElement(tuple(arguments), body, self._pos(keyword))
+
+    def lc_for_c(self, items):
+        keyword, *rest, body = items
+        split = next(k for k, item in enumerate(rest) if not isinstance(item, ast.Argument))
+        init, condition, update = rest[:split], rest[split], rest[split + 1 :]
+        return ast.ForCElement(tuple(init), condition, tuple(update), body, self._pos(keyword))
+
+    def lc_if(self, items):
+        keyword, condition, then = items
+        return ast.IfElement(condition, then, None, self._pos(keyword))
+
+    def lc_if_else(self, items):
+        keyword, condition, then, _, otherwise = items
+        return ast.IfElement(condition, then, otherwise, self._pos(keyword))
+
+    def lc_each(self, items):
+        keyword, body = items
+        return ast.EachElement(body, self._pos(keyword))
+
+    def lc_let(self, items):
+        keyword, *arguments, body = items
+        return ast.LetElement(tuple(arguments), body, self._pos(keyword))
+
+
+def _body(child) -> tuple[ast.Statement, ...]:
+    """The statements of a child statement: none, a block's, or the one."""
+    if child is None:
+        return ()
+    if isinstance(child, ast.Block):
+        return child.body
+    return (child,)
+
+
+def _path_of(token: Token) -> str:
+    """The path of an ``include <path>`` or ``use <path>`` token."""
+    text = str(token)
+    return text[text.index("<") + 1 : -1]
 
 
 _SIGNED_NUMBER = re.compile(r"(?P<minus>-)?[ \t\r\n]*(?P<number>(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)")

@@ -1,4 +1,4 @@
-"""The grammar and parser: every construct of the subset, positions, and syntax errors."""
+"""The grammar and parser: every construct of OpenSCAD 2021.01, positions, syntax errors."""
 
 from fractions import Fraction
 
@@ -42,7 +42,7 @@ def test_numbers_beyond_a_double_are_marked(text):
 
 def test_cube_forms():
     call = only("cube([1, 2, 3], center = true);")
-    assert isinstance(call, ast.Call) and call.name == "cube"
+    assert isinstance(call, ast.ModuleCall) and call.name == "cube"
     size, center = call.arguments
     assert size.name is None and [i.value for i in size.value.items] == [1, 2, 3]
     assert center.name == "center" and center.value.value is True
@@ -67,7 +67,7 @@ def test_union_blocks_empty_statements_and_comments():
     program = parse_program(
         "// a comment\n; ; union() { /* block\n comment */ cube(); }\n{ cube(); {} }\n"
     )
-    assert [type(s).__name__ for s in program.body] == ["Call", "Block"]
+    assert [type(s).__name__ for s in program.body] == ["ModuleCall", "Block"]
     assert program.body[0].name == "union"
 
 
@@ -85,41 +85,144 @@ def test_positions_are_kept():
 
 
 @pytest.mark.parametrize(
-    "text, what",
+    "text, kind",
     [
-        ("x = 3;", "an assignment to 'x'"),
-        ("module m() cube();", "a module definition"),
-        ("function f(x) = x;", "a function definition"),
-        ("if (true) cube();", "an if statement"),
-        ("if (true) cube(); else cube(2);", "an if statement"),
-        ("#cube();", "the '#' modifier"),
-        ("!cube();", "the '!' modifier"),
-        ("include <a.scad>", "include/use"),
-        ("use <lib/b.scad>", "include/use"),
+        ("x = 3;", ast.Assignment),
+        ("module m() cube();", ast.ModuleDef),
+        ("function f(x) = x;", ast.FunctionDef),
+        ("if (true) cube();", ast.IfElse),
+        ("if (true) cube(); else cube(2);", ast.IfElse),
+        ("#cube();", ast.Modifier),
+        ("!cube();", ast.Modifier),
+        ("include <a.scad>", ast.Include),
+        ("use <lib/b.scad>", ast.Use),
+        ("for (i = [0:3]) cube();", ast.ModuleCall),
+        ("echo(1);", ast.ModuleCall),
     ],
 )
-def test_unsupported_statements_parse_to_unsupported(text, what):
-    node = only(text)
-    assert isinstance(node, ast.Unsupported) and node.what == what
+def test_every_statement_parses_to_its_node(text, kind):
+    assert isinstance(only(text), kind)
 
 
 @pytest.mark.parametrize(
-    "arg, what",
+    "arg, kind",
     [
-        ("1 + 2", "the '+' operator"),
-        ("2 * 3", "the '*' operator"),
-        ("a", "a variable ('a')"),
-        ("[0:3]", "a range"),
-        ("f(1)", "a function call"),
-        ("true ? 1 : 2", "the '?:' operator"),
-        ("[1,2][0]", "indexing"),
-        ("!true", "the '!' operator"),
-        ("a == 1", "the '==' operator"),
+        ("1 + 2", ast.Binary),
+        ("2 * 3", ast.Binary),
+        ("a", ast.Variable),
+        ("[0:3]", ast.Range),
+        ("[0:2:6]", ast.Range),
+        ("f(1)", ast.FunctionCall),
+        ("true ? 1 : 2", ast.Ternary),
+        ("[1,2][0]", ast.Index),
+        ("v.x", ast.Member),
+        ("!true", ast.Not),
+        ("a == 1", ast.Binary),
+        ("let (a = 1) a", ast.Let),
+        ("assert(true)", ast.Assert),
+        ("echo(1) 2", ast.Echo),
+        ("function (x) x", ast.FunctionLiteral),
     ],
 )
-def test_unsupported_expressions_parse_to_unsupported(arg, what):
-    value = only(f"cube({arg});").arguments[0].value
-    assert isinstance(value, ast.Unsupported) and value.what == what
+def test_every_expression_parses_to_its_node(arg, kind):
+    assert isinstance(only(f"cube({arg});").arguments[0].value, kind)
+
+
+def value(text):
+    """The expression assigned in ``x = text;``."""
+    return only(f"x = {text};").value
+
+
+def test_precedence_follows_openscad():
+    power = value("2 ^ 3 ^ 2")  # right to left
+    assert power.op == "^" and power.right.op == "^"
+    assert isinstance(value("-2 ^ 2"), ast.Negate)  # -(2 ^ 2)
+    assert isinstance(value("2 ^ -1").right, ast.Negate)
+    assert value("1 + 2 * 3").op == "+" and value("1 + 2 * 3").right.op == "*"
+    assert value("a || b && c").op == "||"
+    assert value("a == b < c").op == "=="
+    assert isinstance(value("a ? b : c ? d : e").otherwise, ast.Ternary)
+    assert isinstance(value("!a == b"), ast.Binary)  # (!a) == b
+    body = value("function (x) x + 1").body
+    assert isinstance(body, ast.Binary) and body.op == "+"
+
+
+def test_list_comprehensions():
+    items = value("[for (i = [0:2]) if (i > 0) i else -i, each [1, 2], 7]").items
+    assert [type(i).__name__ for i in items] == ["ForElement", "EachElement", "Number"]
+    assert isinstance(items[0].body, ast.IfElement) and items[0].body.otherwise is not None
+    (c_style,) = value("[for (i = 0, j = 1; i < 3; i = i + 1) i]").items
+    assert isinstance(c_style, ast.ForCElement)
+    assert [a.name for a in c_style.init] == ["i", "j"] and len(c_style.update) == 1
+    (lc,) = value("[let (a = 1) for (j = [0:a]) j]").items
+    assert isinstance(lc, ast.LetElement) and isinstance(lc.body, ast.ForElement)
+    (expression,) = value("[let (a = 1) a]").items  # a let expression, not a comprehension
+    assert isinstance(expression, ast.Let)
+    assert isinstance(value("[1, (for (i = [0:1]) i)]").items[1], ast.ForElement)
+
+
+def test_empty_elements_and_trailing_commas_where_openscad_allows_them():
+    assert len(value("[1, , 2, , ]").items) == 2
+    assert value("[,]").items == () and value("[]").items == ()
+    assert [p.name for p in only("module m(a, , b = 2, ) cube();").parameters] == ["a", "b"]
+    assert len(only("echo(1, , 2);").arguments) == 2
+    for bad in ("cube(1,);", "x = [, 1];", "x = [(for (i = [0:1]) i)];"):
+        with pytest.raises(ReebScadError, match="syntax error"):
+            parse_program(bad)
+
+
+def test_names_may_start_with_digits_as_openscad_lexes_them():
+    assert only("8bit_char = 3;").name == "8bit_char"
+    assert value("1e5x").name == "1e5x" and value("1e").name == "1e"
+    assert value("1e5").value == 100000 and value("1e+5").value == 100000
+    assert value("12x3").name == "12x3" and value("$fn").name == "$fn"
+    assert isinstance(value("1.5e2"), ast.Number)
+    with pytest.raises(ReebScadError):
+        parse_program("x = 12.5abc;")  # a number, then a name
+
+
+def test_modules_named_by_keywords_and_children():
+    call = only("for (i = [0:1], j = [0:1]) translate([i, j]) { x = 1; cube(x); { sphere(); } }")
+    assert call.name == "for" and [a.name for a in call.arguments] == ["i", "j"]
+    inner = call.children[0]
+    assert [type(c).__name__ for c in inner.children] == ["Assignment", "ModuleCall", "Block"]
+    assert [only(f"{k}(1) cube();").name for k in ("let", "echo", "assert", "each")] == [
+        "let",
+        "echo",
+        "assert",
+        "each",
+    ]
+
+
+def test_else_goes_with_the_nearest_if():
+    outer = only("if (a) if (b) cube(); else sphere();")
+    assert outer.otherwise is None and outer.then[0].otherwise[0].name == "sphere"
+    chain = only("if (a) cube(); else if (b) sphere(); else { x = 1; cylinder(); }")
+    assert isinstance(chain.otherwise[0], ast.IfElse)
+
+
+def test_modifiers_nest():
+    root = only("!#%*cube();")
+    kinds = []
+    while isinstance(root, ast.Modifier):
+        kinds.append(root.kind)
+        root = root.statement
+    assert kinds == ["!", "#", "%", "*"] and root.name == "cube"
+
+
+def test_include_and_use_keep_their_paths():
+    assert only("include <sub dir/a b.scad>").path == "sub dir/a b.scad"
+    assert only("use <MCAD/boxes.scad>").path == "MCAD/boxes.scad"
+    assert only("include_dir = 2;").name == "include_dir"
+
+
+def test_string_escapes():
+    assert value(r'"a\x41\u00e9\U01F600\n\t\"\\\q"').value == 'aA\u00e9\U0001F600\n\t"\\q'
+
+
+def test_optional_bodies_of_assert_and_echo():
+    assert value("assert(true)").body is None
+    assert value("echo(1) echo(2) 3").body.body.value == 3
 
 
 @pytest.mark.parametrize(
@@ -164,7 +267,7 @@ def test_deep_nesting_parses():
 
 
 def test_keywords_are_not_names():
-    assert isinstance(only("cube(truex);").arguments[0].value, ast.Unsupported)
+    assert isinstance(only("cube(truex);").arguments[0].value, ast.Variable)
     assert only("cube(true);").arguments[0].value.value is True
     assert isinstance(only("cube(undef);").arguments[0].value, ast.Undef)
 
@@ -204,4 +307,4 @@ def test_number_vector_positions_point_at_each_number():
 def test_number_vector_token_leaves_other_brackets_alone():
     # An expression inside, and indexing right after a name, use the general rules.
     assert isinstance(only("cube([1 + 2, 3]);").arguments[0].value, ast.Vector)
-    assert isinstance(only("cube(v[0]);").arguments[0].value, ast.Unsupported)
+    assert isinstance(only("cube(v[0]);").arguments[0].value, ast.Index)
