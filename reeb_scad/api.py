@@ -2,28 +2,39 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
 
 import networkx as nx
 import numpy as np
 
 from reeb_scad import methods
-from reeb_scad.errors import InputFileError
 from reeb_scad.model import Model, as_boxes
-from reeb_scad.scad import decode_source, evaluate, parse_program
+from reeb_scad.scad import evaluate, evaluate_tree, parse_program
+from reeb_scad.scad.evaluate import Evaluation
+from reeb_scad.scad.parser import read_source
 
-__all__ = ["load", "mesh_reeb_graph", "parse", "reeb_graph"]
+__all__ = ["load", "load_tree", "mesh_reeb_graph", "parse", "parse_tree", "reeb_graph"]
 
 
-def parse(text: str, filename: str | None = None) -> Model:
+def parse(
+    text: str, filename: str | None = None, *, defines: Iterable[str] = (), on_echo=None
+) -> Model:
     """Evaluate OpenSCAD source text to a :class:`~reeb_scad.model.Model`.
 
     Parameters
     ----------
     text : str
-        The program.
+        The program: OpenSCAD 2021.01, or the ``.csg`` OpenSCAD exports.
     filename : str, optional
-        The name messages give the source by.
+        The name messages give the source by; ``include`` and ``use`` look
+        for files next to it (next to the working folder without it).
+    defines : iterable of str
+        Assignments ``"name=value"`` that replace the program's own, as
+        OpenSCAD's ``-D``.
+    on_echo : callable, optional
+        Called with each ``ECHO:`` line as ``echo`` makes it (the lines are
+        also kept in ``model.echoes``).
 
     Returns
     -------
@@ -34,8 +45,10 @@ def parse(text: str, filename: str | None = None) -> Model:
     ------
     ReebScadError
         A :class:`~reeb_scad.errors.ScadSyntaxError`,
-        :class:`~reeb_scad.errors.UnsupportedError` or
-        :class:`~reeb_scad.errors.BadValueError`, with its position.
+        :class:`~reeb_scad.errors.UnsupportedError` (a node that is not a
+        box), :class:`~reeb_scad.errors.ScadRuntimeError` (a failed
+        ``assert``) or :class:`~reeb_scad.errors.BadValueError`, with its
+        position.
 
     Examples
     --------
@@ -43,21 +56,36 @@ def parse(text: str, filename: str | None = None) -> Model:
     >>> bool(model.boxes[0, 1, 0] == model.boxes[1, 0, 0])   # 0.1 + 0.2 is exactly 0.3
     True
     """
-    return evaluate(parse_program(text, filename))
+    return evaluate(parse_program(text, filename), defines, on_echo=on_echo)
 
 
-def load(path: str | Path) -> Model:
-    """Read and evaluate a ``.scad`` file; see :func:`parse`.
+def parse_tree(
+    text: str, filename: str | None = None, *, defines: Iterable[str] = (), on_echo=None
+) -> Evaluation:
+    """Evaluate OpenSCAD source text to its CSG tree, whatever geometry it holds.
+
+    Examples
+    --------
+    >>> from reeb_scad.csg.writer import to_csg
+    >>> evaluation = parse_tree("r = 2; for (i = [0:1]) translate([i * r, 0, 0]) sphere(r);")
+    >>> to_csg(evaluation.tree).splitlines()[2].strip()
+    'sphere($fn = 0, $fa = 12, $fs = 2, r = 2);'
+    """
+    return evaluate_tree(parse_program(text, filename), defines, on_echo=on_echo)
+
+
+def load(path: str | Path, *, defines: Iterable[str] = (), on_echo=None) -> Model:
+    """Read and evaluate a ``.scad`` (or ``.csg``) file; see :func:`parse`.
 
     Raises :class:`~reeb_scad.errors.InputFileError` when the file cannot be
     read or is not UTF-8.
     """
-    name = str(path)
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise InputFileError(f"cannot read the file: {exc.strerror or exc}", file=name) from None
-    return parse(decode_source(data, name), name)
+    return parse(read_source(path), str(path), defines=defines, on_echo=on_echo)
+
+
+def load_tree(path: str | Path, *, defines: Iterable[str] = (), on_echo=None) -> Evaluation:
+    """Read a file and evaluate it to its CSG tree; see :func:`parse_tree`."""
+    return parse_tree(read_source(path), str(path), defines=defines, on_echo=on_echo)
 
 
 def reeb_graph(

@@ -10,10 +10,12 @@ from functools import cache
 
 from reeb_scad import api, methods
 from reeb_scad.axes import axis_index
+from reeb_scad.csg.writer import to_csg
 from reeb_scad.errors import ReebScadError
 from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
 from reeb_scad.readwrite import WRITERS, write_outputs
+from reeb_scad.scad.parser import decode_source, read_source
 from reeb_scad.text import summary
 
 EXAMPLES = """\
@@ -107,7 +109,20 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="run every method that applies, print a table and say which agree",
     )
+    parser.add_argument(
+        "-D",
+        dest="defines",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="set a variable, overriding the model's own assignment (as OpenSCAD's -D)",
+    )
     out = parser.add_argument_group("output (each FILE may be - for standard output)")
+    out.add_argument(
+        "--csg",
+        metavar="FILE",
+        help="the evaluated CSG tree in OpenSCAD's .csg format (alone: no Reeb graph is computed)",
+    )
     for writer in WRITERS.values():
         out.add_argument(f"--{writer.name}", metavar="FILE", help=writer.help)
     parser.add_argument(
@@ -159,7 +174,9 @@ def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> N
         takers = [m.name for m in METHODS.values() if "raw" in m.options]
         parser.error(f"--raw applies to --method {takers[0]} only")
     outputs = any(getattr(args, name) for name in WRITERS)
-    if args.compare and (outputs or mesh_input or args.raw or args.trace):
+    if mesh_input and (args.csg or args.defines):
+        parser.error(f"{args.model} is a mesh: --csg and -D apply to OpenSCAD programs")
+    if args.compare and (outputs or args.csg or mesh_input or args.raw or args.trace):
         parser.error("--compare prints a table: it takes a .scad model and no outputs")
     if args.trace and not method.allows("trace", args.domain):
         parser.error("--trace follows the solid sweep (--method sweep)")
@@ -175,12 +192,15 @@ def _run(args: argparse.Namespace) -> int:
         graph = result.graph()
         size = f"{len(mesh.triangles)} triangles"
         return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
-    if args.model == "-":
-        from reeb_scad.scad import decode_source
-
-        model = api.parse(decode_source(sys.stdin.buffer.read(), "<stdin>"), "<stdin>")
-    else:
-        model = api.load(args.model)
+    text, name = _source(args.model)
+    options = {"defines": args.defines, "on_echo": _echo}
+    if args.csg and not any(getattr(args, name) for name in WRITERS):
+        evaluation = api.parse_tree(text, name, **options)
+        if not _report(evaluation.warnings, args.strict):
+            return 1
+        write_outputs([(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer)
+        return 0
+    model = api.parse(text, name, **options)
     if not _report(model.warnings, args.strict):
         return 1
     if args.compare:
@@ -206,7 +226,21 @@ def _run(args: argparse.Namespace) -> int:
         from reeb_scad.trace import format_trace
 
         sys.stdout.write(format_trace(result.steps, axis, f"{args.model}: sweep"))
-    return _write(args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model))
+    csg = [(args.csg, to_csg(model.tree).encode())] if args.csg else []
+    return _write(
+        args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model), csg
+    )
+
+
+def _source(model: str) -> tuple[str, str]:
+    """The program's text and the name messages give it by."""
+    if model == "-":
+        return decode_source(sys.stdin.buffer.read(), "<stdin>"), "<stdin>"
+    return read_source(model), model
+
+
+def _echo(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
 
 
 def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
@@ -218,13 +252,13 @@ def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
     return pictures.mesh_and_graph(mesh, graph, axis, args.model)
 
 
-def _write(args: argparse.Namespace, graph, size: str, picture) -> int:
+def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> int:
     picture = cache(picture)  # drawn once, for --png and --svg alike
-    outputs = [
+    outputs = [*outputs, *[
         (path, writer.export(graph, picture))
         for name, writer in WRITERS.items()
         if (path := getattr(args, name))
-    ]
+    ]]
     if outputs:
         write_outputs(outputs, sys.stdout.buffer)
     elif not args.trace:

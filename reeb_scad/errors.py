@@ -8,6 +8,8 @@ so a caller can also tell "not supported yet" from "wrong input":
 - :class:`UnsupportedError`: valid OpenSCAD that reeb-scad does not evaluate;
 - :class:`BadValueError`: a value that cannot make a model (a coordinate that
   overflows a double, a model with no geometry);
+- :class:`ScadRuntimeError`: an error OpenSCAD reports while evaluating (a
+  failed ``assert``, a recursion without end);
 - :class:`InputFileError`: an input that cannot be read (a missing file, a
   bad byte, a mesh that is not a closed 2-manifold);
 - :class:`OutputFileError`: an output that cannot be written.
@@ -83,6 +85,10 @@ class UnsupportedError(ReebScadError):
 
 class BadValueError(ReebScadError):
     """A value that cannot make a model: overflow, no geometry."""
+
+
+class ScadRuntimeError(ReebScadError):
+    """An error OpenSCAD itself reports while evaluating: a failed assert, a runaway recursion."""
 
 
 class InputFileError(ReebScadError):

@@ -20,9 +20,12 @@ class Model:
 
     ``sources[i]`` is the position of the ``cube`` call that made box ``i``
     (``None`` for boxes given as an array); ``warnings`` are what evaluation
-    reported.  What is derived from the boxes alone is computed once and kept
-    on the model: :attr:`contacts`, and whatever a method files in
-    :attr:`derived` (such as the edge and corner contacts along an axis).
+    reported; ``tree`` is the program's CSG tree
+    (:class:`~reeb_scad.csg.tree.Node`) and ``echoes`` its ``ECHO:`` lines,
+    where the model came from a program.  What is derived from the boxes
+    alone is computed once and kept on the model: :attr:`contacts`, and
+    whatever a method files in :attr:`derived` (such as the edge and corner
+    contacts along an axis).
 
     Examples
     --------
@@ -37,6 +40,8 @@ class Model:
     sources: tuple[SourcePos | None, ...] = ()
     warnings: tuple[Diagnostic, ...] = field(default=())
     file: str | None = None
+    tree: object = field(default=None, repr=False, compare=False)
+    echoes: tuple[str, ...] = field(default=(), repr=False, compare=False)
     derived: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:

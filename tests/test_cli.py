@@ -80,15 +80,15 @@ def test_several_outputs_at_once(torus, tmp_path):
     [
         (
             "cube();\nsphere(2);\n",
-            ":2:1: error: sphere() is not supported (supported: cube, translate, union)",
+            ":2:1: error: sphere() is not a box; the sweep reads unions of translated cubes",
         ),
         ("cube(1,);", ":1:8: error: syntax error: unexpected ')'"),
         ("", ": error: the model has no geometry"),
         ("cube(1e400);", ":1:6: error: number 1e400 is out of range"),
         ("{" * 20000 + "cube();" + "}" * 20000, None),
         (
-            "cube(" + "[" * 5000 + "1" + "]" * 5000 + ");",
-            ":1:6: error: expression nested too deeply",
+            "cube(" + "[" * 100_000 + "1" + "]" * 100_000 + ");",
+            ": error: the program nests too deeply to evaluate",
         ),
     ],
 )

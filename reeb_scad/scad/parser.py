@@ -327,6 +327,16 @@ def decode_source(data: bytes, file: str | None = None) -> str:
     return text.removeprefix("\ufeff")
 
 
+def read_source(path) -> str:
+    """The text of a source file; :class:`InputFileError` when it cannot be read."""
+    name = str(path)
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise InputFileError(f"cannot read the file: {exc.strerror or exc}", file=name) from None
+    return decode_source(data, name)
+
+
 def parse_program(text: str, file: str | None = None) -> ast.Program:
     """Parse OpenSCAD source into a :class:`~reeb_scad.scad.ast.Program`."""
     lark, builder = _parser()

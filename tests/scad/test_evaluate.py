@@ -74,21 +74,17 @@ def test_sources_follow_boxes():
 @pytest.mark.parametrize(
     "source, message",
     [
+        ("sphere(1);", "m.scad:1:1: error: sphere() is not a box; the sweep reads unions"),
         (
-            "sphere(1);",
-            "m.scad:1:1: error: sphere() is not supported (supported: cube, translate, union)",
+            "cube();\n\n\nrotate([0,0,45]) cube();",
+            "m.scad:4:1: error: rotate() is not a translation; the sweep reads unions",
         ),
-        ("cube();\n\n\nrotate([0,0,45]) cube();", "m.scad:4:1: error: rotate() is not supported"),
-        ("difference() { cube(); }", "m.scad:1:1: error: difference() is not supported"),
+        ("difference() { cube(); }", "m.scad:1:1: error: difference() is not a box"),
+        ("translate([1,0,0]) { cube(); sphere(); }", "m.scad:1:30: error: sphere() is not a box"),
         (
-            "translate([1,0,0]) { cube(); sphere(); }",
-            "m.scad:1:30: error: sphere() is not supported",
+            "module m() sphere();\nfor (i = [0:1]) m();",
+            "m.scad:1:12: error: sphere() is not a box",
         ),
-        ("x = 3; cube(x);", "m.scad:1:1: error: an assignment to 'x' is not supported"),
-        ("cube(a);", "m.scad:1:6: error: a variable ('a') is not supported"),
-        ("cube(1 + 2);", "m.scad:1:8: error: the '+' operator is not supported"),
-        ("for (i = [0:3]) cube();", "m.scad:1:1: error: for() is not supported"),
-        ("module m() cube();", "m.scad:1:1: error: a module definition is not supported"),
         ("cube(1e400);", "m.scad:1:6: error: number 1e400 is out of range (larger than a double)"),
         (
             "translate([1e308, 0, 0]) translate([1e308, 0, 0]) cube();",
@@ -98,9 +94,12 @@ def test_sources_follow_boxes():
         ("// nothing\n;", "m.scad: error: the model has no geometry"),
         ("union();", "m.scad: error: the model has no geometry"),
         ("cube(0);", "m.scad: error: the model has no geometry"),
+        ('assert(1 == 2, "too small") cube();', "m.scad:1:1: error: Assertion '(1 == 2)' failed"),
+        ("function f(n) = 1 + f(n + 1);\ncube(f(0));", "m.scad:1:22: error: Recursion detected"),
+        ("module m(n) { m(n + 1); }\nm(0);", "m.scad:1:15: error: Recursion detected calling"),
         (
-            "cube(" + "-(" * 3000 + "1" + ")" * 3000 + ");",
-            "m.scad:1:6: error: expression nested too deeply",
+            "cube(" + "-(" * 100_000 + "1" + ")" * 100_000 + ");",
+            "m.scad: error: the program nests too deeply to evaluate",
         ),
     ],
 )

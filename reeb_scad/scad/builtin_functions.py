@@ -1,0 +1,470 @@
+"""The built-in functions of OpenSCAD 2021.01.
+
+Each takes the interpreter, the call's evaluated arguments as ``(name,
+value)`` pairs, the call itself (for warnings) and the scope, and returns a
+value.  Results are exact where OpenSCAD's are: ``abs``, ``sign``, ``min``,
+``max``, ``floor``, ``round``, ``ceil``, ``concat``, ``lookup`` between exact
+points, ``cross``; ``sqrt`` and ``norm`` of perfect squares; ``sin`` and
+``cos`` at multiples of 30 degrees and ``tan`` at multiples of 45, where the
+value is rational (OpenSCAD computes these with degree-exact code too).  The
+rest are doubles.  ``rands`` with a seed gives OpenSCAD's numbers: the same
+Mersenne Twister and the same way of making a double from it.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from fractions import Fraction
+
+from reeb_scad import values as v
+
+VERSION = (2021, 1, 0)
+
+
+def _numbers(arguments):
+    return [value for _, value in arguments]
+
+
+def _one(arguments):
+    return arguments[0][1] if arguments else None
+
+
+def _warn(interpreter, call, message: str) -> None:
+    interpreter.warn(message, call.pos)
+
+
+# -- trigonometry in degrees ----------------------------------------------------------------
+
+_EXACT_SIN = {
+    0: 0,
+    30: Fraction(1, 2),
+    90: 1,
+    150: Fraction(1, 2),
+    180: 0,
+    210: Fraction(-1, 2),
+    270: -1,
+    330: Fraction(-1, 2),
+}
+
+
+def sin_degrees(x):
+    """sin of ``x`` degrees; exact where the value is rational."""
+    if type(x) is not float and x == x:
+        turn = x % 360
+        if turn in _EXACT_SIN:
+            return _EXACT_SIN[turn]
+    return math.sin(math.radians(v.to_float(x))) if math.isfinite(v.to_float(x)) else math.nan
+
+
+def cos_degrees(x):
+    """cos of ``x`` degrees; exact where the value is rational."""
+    if type(x) is not float:
+        return sin_degrees(x + 90)
+    return math.cos(math.radians(x)) if math.isfinite(x) else math.nan
+
+
+def _trig(function):
+    def call(interpreter, arguments, expr, scope):
+        x = _one(arguments)
+        return function(x) if v.is_number(x) else None
+
+    return call
+
+
+def _tan(x):
+    if type(x) is not float:
+        turn = x % 180
+        if turn == 0:
+            return 0
+        if turn == 45:
+            return 1
+        if turn == 135:
+            return -1
+    return math.tan(math.radians(v.to_float(x)))
+
+
+def _inverse(function):
+    def call(interpreter, arguments, expr, scope):
+        x = _one(arguments)
+        if not v.is_number(x):
+            return None
+        try:
+            return math.degrees(function(v.to_float(x)))
+        except ValueError:
+            return math.nan
+
+    return call
+
+
+def _atan2(interpreter, arguments, expr, scope):
+    y, x = (_numbers(arguments) + [None, None])[:2]
+    if not (v.is_number(y) and v.is_number(x)):
+        return None
+    return math.degrees(math.atan2(v.to_float(y), v.to_float(x)))
+
+
+# -- numbers --------------------------------------------------------------------------------
+
+
+def _float_function(function):
+    def call(interpreter, arguments, expr, scope):
+        x = _one(arguments)
+        if not v.is_number(x):
+            return None
+        try:
+            return function(v.to_float(x))
+        except (ValueError, OverflowError):
+            return math.nan if function is not math.exp else math.inf
+
+    return call
+
+
+def _exact_sqrt(x):
+    """The square root of an exact number when it is exact, else ``None``."""
+    if type(x) is float or x < 0:
+        return None
+    fraction = Fraction(x)
+    top, bottom = math.isqrt(fraction.numerator), math.isqrt(fraction.denominator)
+    if top * top == fraction.numerator and bottom * bottom == fraction.denominator:
+        return v.normalized(Fraction(top, bottom))
+    return None
+
+
+def _sqrt(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    if not v.is_number(x):
+        return None
+    exact = _exact_sqrt(x)
+    if exact is not None:
+        return exact
+    f = v.to_float(x)
+    return math.sqrt(f) if f >= 0 else math.nan
+
+
+def _abs(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    return abs(x) if v.is_number(x) else None
+
+
+def _sign(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    if not v.is_number(x):
+        return None
+    if x != x:
+        return math.nan
+    return 1 if x > 0 else -1 if x < 0 else 0
+
+
+def _rounding(kind):
+    def call(interpreter, arguments, expr, scope):
+        x = _one(arguments)
+        if not v.is_number(x):
+            return None
+        if type(x) is float and not math.isfinite(x):
+            return x
+        if kind == "floor":
+            return math.floor(x)
+        if kind == "ceil":
+            return math.ceil(x)
+        if type(x) is float:  # halves away from zero, as C's round()
+            return math.copysign(math.floor(abs(x) + 0.5), x)
+        half = Fraction(1, 2)
+        return math.floor(x + half) if x >= 0 else -math.floor(-x + half)
+
+    return call
+
+
+def _pow(interpreter, arguments, expr, scope):
+    a, b = (_numbers(arguments) + [None, None])[:2]
+    if not (v.is_number(a) and v.is_number(b)):
+        return None
+    return v.power(a, b)
+
+
+def _log(interpreter, arguments, expr, scope):
+    values = _numbers(arguments)
+    if len(values) == 2 and all(v.is_number(x) for x in values):
+        base, x = (v.to_float(y) for y in values)
+        try:
+            return math.log(x) / math.log(base)
+        except (ValueError, ZeroDivisionError):
+            return math.nan
+    x = _one(arguments)
+    if not v.is_number(x):
+        return None
+    f = v.to_float(x)
+    return math.log10(f) if f > 0 else (-math.inf if f == 0 else math.nan)
+
+
+def _ln(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    if not v.is_number(x):
+        return None
+    f = v.to_float(x)
+    return math.log(f) if f > 0 else (-math.inf if f == 0 else math.nan)
+
+
+def _extreme(pick):
+    name = pick.__name__
+
+    def call(interpreter, arguments, expr, scope):
+        values = _numbers(arguments)
+        if len(values) == 1 and type(values[0]) is tuple:
+            values = list(values[0])
+        if not values:
+            _warn(interpreter, expr, f"{name}() parameter could not be converted")
+            return None
+        numbers = [x for x in values if v.is_number(x)]
+        if len(numbers) != len(values):
+            _warn(interpreter, expr, f"{name}() parameter could not be converted")
+            return None
+        return pick(numbers)
+
+    return call
+
+
+def _rands(interpreter, arguments, expr, scope):
+    values = _numbers(arguments)
+    if len(values) < 3 or not all(v.is_number(x) for x in values[:3]):
+        return None
+    low, high, count = (v.to_float(x) for x in values[:3])
+    if len(values) > 3 and v.is_number(values[3]):
+        draw = _Mt19937(int(v.to_float(values[3])) & 0xFFFFFFFF).canonical
+    else:
+        draw = random.random
+    return tuple(low + (high - low) * draw() for _ in range(max(0, int(count))))
+
+
+class _Mt19937:
+    """``std::mt19937`` seeded by an integer, and libstdc++'s doubles from it."""
+
+    def __init__(self, seed: int) -> None:
+        state = [seed]
+        for i in range(1, 624):
+            state.append((1812433253 * (state[-1] ^ (state[-1] >> 30)) + i) & 0xFFFFFFFF)
+        self.state, self.index = state, 624
+
+    def next(self) -> int:
+        if self.index >= 624:
+            s = self.state
+            for i in range(624):
+                y = (s[i] & 0x80000000) | (s[(i + 1) % 624] & 0x7FFFFFFF)
+                s[i] = s[(i + 397) % 624] ^ (y >> 1) ^ (0x9908B0DF if y & 1 else 0)
+            self.index = 0
+        y = self.state[self.index]
+        self.index += 1
+        y ^= y >> 11
+        y ^= (y << 7) & 0x9D2C5680
+        y ^= (y << 15) & 0xEFC60000
+        return y ^ (y >> 18)
+
+    def canonical(self) -> float:
+        low = self.next()
+        value = (low + self.next() * 4294967296.0) / 18446744073709551616.0
+        return value if value < 1.0 else math.nextafter(1.0, 0.0)
+
+
+# -- vectors and strings ----------------------------------------------------------------------
+
+
+def _len(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    if type(x) in (tuple, str):
+        return len(x)
+    _warn(interpreter, expr, "len() parameter could not be converted")
+    return None
+
+
+def _str(interpreter, arguments, expr, scope):
+    return "".join(v.text(value) for _, value in arguments)
+
+
+def _chr(interpreter, arguments, expr, scope):
+    def characters(value):
+        if v.is_number(value):
+            code = v.to_float(value)
+            if code == code and 0 < code < 0x110000 and not 0xD800 <= code < 0xE000:
+                return chr(int(code))
+            return ""
+        if type(value) in (tuple, v.Range):
+            return "".join(characters(item) for item in value)
+        return ""
+
+    return "".join(characters(value) for _, value in arguments)
+
+
+def _ord(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    if type(x) is str and len(x) == 1:
+        return ord(x)
+    if type(x) is str:
+        _warn(interpreter, expr, f"ord() argument {v.show(x)} is not of length 1")
+    else:
+        _warn(interpreter, expr, f"ord() argument {v.show(x)} is not of type string")
+    return None
+
+
+def _concat(interpreter, arguments, expr, scope):
+    items: list = []
+    for _, value in arguments:
+        if type(value) is tuple:
+            items.extend(value)
+        else:
+            items.append(value)
+    return tuple(items)
+
+
+def _lookup(interpreter, arguments, expr, scope):
+    key, table = (_numbers(arguments) + [None, None])[:2]
+    if not v.is_number(key) or type(table) is not tuple:
+        return None
+    points = [
+        (row[0], row[1])
+        for row in table
+        if type(row) is tuple and len(row) >= 2 and v.is_number(row[0]) and v.is_number(row[1])
+    ]
+    if not points:
+        return None
+    low = min(points, key=lambda p: p[0])
+    high = max(points, key=lambda p: p[0])
+    if key <= low[0]:
+        return low[1]
+    if key >= high[0]:
+        return high[1]
+    below = max((p for p in points if p[0] <= key), key=lambda p: p[0])
+    above = min((p for p in points if p[0] >= key), key=lambda p: p[0])
+    if above[0] == below[0]:
+        return below[1]
+    t = v.divide(v.subtract(key, below[0]), v.subtract(above[0], below[0]))
+    return v.add(below[1], v.multiply(t, v.subtract(above[1], below[1])))
+
+
+def _search(interpreter, arguments, expr, scope):
+    values = _numbers(arguments) + [None, None, None, None]
+    needle, haystack, returns, column = values[:4]
+    returns = int(returns) if v.is_number(returns) else 1
+    column = int(column) if v.is_number(column) else 0
+    if type(haystack) not in (tuple, str):
+        return None
+
+    def key(item):
+        if type(haystack) is tuple and type(item) is tuple:
+            return item[column] if column < len(item) else None
+        return item
+
+    def matches(term):
+        found = []
+        for position, item in enumerate(haystack):
+            if v.equal(key(item), term):
+                found.append(position)
+                if returns and len(found) >= returns:
+                    break
+        return found
+
+    if v.is_number(needle) or needle is None or type(needle) is bool:
+        found = matches(needle)
+        return tuple(found)
+    terms = list(needle) if type(needle) in (str, tuple) else [needle]
+    result = []
+    for term in terms:
+        found = matches(term)
+        if returns == 1:
+            if found:
+                result.append(found[0])
+            else:
+                _warn(interpreter, expr, f"search term not found: {v.show(term)}")
+        else:
+            result.append(tuple(found))
+    return tuple(result)
+
+
+def _norm(interpreter, arguments, expr, scope):
+    x = _one(arguments)
+    if type(x) is not tuple or not all(v.is_number(c) for c in x):
+        return None
+    squares = sum((c * c for c in x), 0)
+    exact = _exact_sqrt(squares) if type(squares) is not float else None
+    return exact if exact is not None else math.sqrt(v.to_float(squares))
+
+
+def _cross(interpreter, arguments, expr, scope):
+    a, b = (_numbers(arguments) + [None, None])[:2]
+    if not (type(a) is tuple and type(b) is tuple and len(a) == len(b) and len(a) in (2, 3)):
+        _warn(interpreter, expr, "Invalid vector parameter for cross()")
+        return None
+    if not all(v.is_number(c) for c in a + b):
+        _warn(interpreter, expr, "Invalid value in parameter vector for cross()")
+        return None
+    if len(a) == 2:
+        return v.normalized(a[0] * b[1] - a[1] * b[0])
+    return tuple(
+        v.normalized(x)
+        for x in (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    )
+
+
+def _parent_module(interpreter, arguments, expr, scope):
+    n = _one(arguments)
+    n = 0 if n is None else n
+    stack = interpreter.module_stack
+    if not v.is_number(n) or n < 0:
+        return None
+    if n >= len(stack):
+        _warn(
+            interpreter,
+            expr,
+            f"Parent module index ({v.format_number(n)}) greater than the number of modules "
+            "on the stack",
+        )
+        return None
+    return stack[-1 - int(n)]
+
+
+def _is(test):
+    def call(interpreter, arguments, expr, scope):
+        return test(_one(arguments))
+
+    return call
+
+
+FUNCTIONS = {
+    "abs": _abs,
+    "sign": _sign,
+    "rands": _rands,
+    "min": _extreme(min),
+    "max": _extreme(max),
+    "sin": _trig(sin_degrees),
+    "cos": _trig(cos_degrees),
+    "tan": _trig(_tan),
+    "asin": _inverse(math.asin),
+    "acos": _inverse(math.acos),
+    "atan": _inverse(math.atan),
+    "atan2": _atan2,
+    "round": _rounding("round"),
+    "ceil": _rounding("ceil"),
+    "floor": _rounding("floor"),
+    "pow": _pow,
+    "sqrt": _sqrt,
+    "exp": _float_function(math.exp),
+    "ln": _ln,
+    "log": _log,
+    "len": _len,
+    "str": _str,
+    "chr": _chr,
+    "ord": _ord,
+    "concat": _concat,
+    "lookup": _lookup,
+    "search": _search,
+    "version": lambda i, a, e, s: VERSION,
+    "version_num": lambda i, a, e, s: 20210100,
+    "norm": _norm,
+    "cross": _cross,
+    "parent_module": _parent_module,
+    "is_undef": _is(lambda x: x is None),
+    "is_list": _is(lambda x: type(x) is tuple),
+    "is_num": _is(lambda x: v.is_number(x) and x == x),
+    "is_bool": _is(lambda x: type(x) is bool),
+    "is_string": _is(lambda x: type(x) is str),
+    "is_function": _is(lambda x: type(x) is v.Function),
+}

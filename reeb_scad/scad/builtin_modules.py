@@ -1,0 +1,519 @@
+"""The built-in modules of OpenSCAD 2021.01, each making one CSG node.
+
+Arguments are bound to each module's parameters as OpenSCAD binds them
+(positional ones in order, then by name; ``$`` arguments go to a scope of the
+call, seen by its children), and each node gets its parameters resolved as
+OpenSCAD's ``.csg`` export writes them: ``cylinder(d=4)`` becomes
+``cylinder($fn = 0, $fa = 12, $fs = 2, h = 1, r1 = 2, r2 = 2, center =
+false)``.  Transforms become ``multmatrix`` with the exact matrix:
+``rotate`` uses sines and cosines that are exact at multiples of 90 degrees,
+``mirror`` and ``scale`` are rational wherever their arguments are.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+from reeb_scad import values as v
+from reeb_scad.csg.tree import IDENTITY, Node, translation
+from reeb_scad.scad import ast
+from reeb_scad.scad.builtin_functions import cos_degrees, sin_degrees
+from reeb_scad.scad.scope import Scope
+
+_FRAGMENTS = ("$fn", "$fa", "$fs")
+
+
+def bind(interpreter, call: ast.ModuleCall, scope: Scope, names: tuple[str, ...]):
+    """``(arguments by parameter name, the call's scope)`` for a built-in module.
+
+    The call's scope holds its ``$`` arguments, for the module and its children.
+    """
+    bound, dollars = interpreter.match_arguments(names, call.arguments, scope)
+    inner = Scope(scope)
+    inner.values.update(dollars)
+    return bound, inner
+
+
+def _fragments(scope: Scope) -> tuple[tuple[str, object], ...]:
+    return tuple((name, scope.lookup(name)) for name in _FRAGMENTS)
+
+
+def _node(call, name, params, children=(), **extra) -> Node:
+    return Node(name, tuple(params), tuple(children), call.pos, call.name, **extra)
+
+
+def _children(interpreter, call, inner: Scope) -> list[Node]:
+    return interpreter.body(call.children, inner)
+
+
+def _no_children(interpreter, call) -> None:
+    if call.children:
+        interpreter.warn(f"module {call.name}() does not support child modules", call.pos)
+
+
+def _number(value, default):
+    return value if v.is_number(value) else default
+
+
+def _bool(value) -> bool:
+    return value is True
+
+
+# -- 3D and 2D primitives ----------------------------------------------------------------------
+
+
+def cube(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("size", "center"))
+    _no_children(interpreter, call)
+    size = [1, 1, 1]
+    raw = bound.get("size")
+    if raw is not None:
+        if v.is_number(raw):
+            size = [raw] * 3
+        else:
+            # OpenSCAD reads a vec3 element by element and keeps what it read
+            # before the first non-number: [2, "a", 3] gives [2, 1, 1].
+            complete = type(raw) is tuple and len(raw) == 3
+            if complete:
+                for axis, item in enumerate(raw):
+                    if not v.is_number(item):
+                        complete = False
+                        break
+                    size[axis] = item
+            if not complete:
+                interpreter.warn(
+                    f"cube(size={v.show(raw)}): unable to convert size to a number or a vec3 "
+                    f"of numbers; using size {v.show(tuple(size))} (as OpenSCAD)",
+                    call.pos,
+                )
+    return _node(call, "cube", [("size", tuple(size)), ("center", _bool(bound.get("center")))])
+
+
+def sphere(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("r", "d"))
+    _no_children(interpreter, call)
+    r = 1
+    if v.is_number(bound.get("r")):
+        r = bound["r"]
+    if v.is_number(bound.get("d")):
+        r = v.divide(bound["d"], 2)
+    return _node(call, "sphere", [*_fragments(inner), ("r", r)])
+
+
+def cylinder(interpreter, call, scope):
+    names = ("h", "r1", "r2", "center", "r", "d", "d1", "d2")
+    bound, inner = bind(interpreter, call, scope, names)
+    _no_children(interpreter, call)
+    h = _number(bound.get("h"), 1)
+    r1 = r2 = 1
+    if v.is_number(bound.get("r")):
+        r1 = r2 = bound["r"]
+    if v.is_number(bound.get("d")):
+        r1 = r2 = v.divide(bound["d"], 2)
+    if v.is_number(bound.get("r1")):
+        r1 = bound["r1"]
+    if v.is_number(bound.get("d1")):
+        r1 = v.divide(bound["d1"], 2)
+    if v.is_number(bound.get("r2")):
+        r2 = bound["r2"]
+    if v.is_number(bound.get("d2")):
+        r2 = v.divide(bound["d2"], 2)
+    params = [*_fragments(inner), ("h", h), ("r1", r1), ("r2", r2)]
+    return _node(call, "cylinder", params + [("center", _bool(bound.get("center")))])
+
+
+def polyhedron(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("points", "faces", "convexity", "triangles"))
+    _no_children(interpreter, call)
+    faces = bound.get("faces", bound.get("triangles"))
+    params = [
+        ("points", bound.get("points")),
+        ("faces", faces),
+        ("convexity", _number(bound.get("convexity"), 1)),
+    ]
+    return _node(call, "polyhedron", params)
+
+
+def square(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("size", "center"))
+    _no_children(interpreter, call)
+    raw = bound.get("size")
+    size = (1, 1)
+    if v.is_number(raw):
+        size = (raw, raw)
+    elif type(raw) is tuple and len(raw) == 2 and all(v.is_number(x) for x in raw):
+        size = raw
+    return _node(call, "square", [("size", size), ("center", _bool(bound.get("center")))])
+
+
+def circle(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("r", "d"))
+    _no_children(interpreter, call)
+    r = 1
+    if v.is_number(bound.get("r")):
+        r = bound["r"]
+    if v.is_number(bound.get("d")):
+        r = v.divide(bound["d"], 2)
+    return _node(call, "circle", [*_fragments(inner), ("r", r)])
+
+
+def polygon(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("points", "paths", "convexity"))
+    _no_children(interpreter, call)
+    params = [
+        ("points", bound.get("points")),
+        ("paths", bound.get("paths")),
+        ("convexity", _number(bound.get("convexity"), 1)),
+    ]
+    return _node(call, "polygon", params)
+
+
+_TEXT = (
+    ("text", ""),
+    ("size", 10),
+    ("spacing", 1),
+    ("font", ""),
+    ("direction", "ltr"),
+    ("language", "en"),
+    ("script", "latin"),
+    ("halign", "left"),
+    ("valign", "baseline"),
+)
+
+
+def text(interpreter, call, scope):
+    names = (
+        "text",
+        "size",
+        "font",
+        "direction",
+        "language",
+        "script",
+        "halign",
+        "valign",
+        "spacing",
+    )
+    bound, inner = bind(interpreter, call, scope, names)
+    _no_children(interpreter, call)
+    params = []
+    for name, default in _TEXT:
+        value = bound.get(name, default)
+        if name == "text":
+            value = v.text(value) if value is not None else ""
+        params.append((name, value))
+    return _node(call, "text", [*params, *_fragments(inner)])
+
+
+# -- transforms ---------------------------------------------------------------------------------
+
+
+def _transform(call, matrix, children) -> Node:
+    return _node(call, "multmatrix", [("m", matrix)], children)
+
+
+def translate(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("v",))
+    children = _children(interpreter, call, inner)
+    return _transform(call, translation(_translation(interpreter, call, bound.get("v"))), children)
+
+
+def _translation(interpreter, call, value):
+    if type(value) is tuple and len(value) == 2:
+        if all(v.is_number(c) for c in value):
+            return (value[0], value[1], 0)
+        interpreter.warn(
+            f"translate({v.show(value)}): not a vec2 of numbers; "
+            "no translation (OpenSCAD 2021.01 ignores it without a warning)",
+            call.pos,
+        )
+        return (0, 0, 0)
+    if type(value) is tuple and len(value) == 3 and all(v.is_number(c) for c in value):
+        return value
+    interpreter.warn(
+        f"translate({v.show(value)}): unable to convert the parameter to a vec3 or vec2 "
+        "of numbers; no translation (as OpenSCAD)",
+        call.pos,
+    )
+    return (0, 0, 0)
+
+
+def _linear(m) -> tuple:
+    """A 3x3 matrix as the 4x4 of a linear map."""
+    return tuple((*row, 0) for row in m) + ((0, 0, 0, 1),)
+
+
+def _product3(a, b):
+    return tuple(
+        tuple(v.normalized(sum(a[i][k] * b[k][j] for k in range(3))) for j in range(3))
+        for i in range(3)
+    )
+
+
+def rotate(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("a", "v"))
+    children = _children(interpreter, call, inner)
+    a, axis = bound.get("a"), bound.get("v")
+    if type(a) is tuple:
+        angles = [c if v.is_number(c) else 0 for c in (*a, 0, 0, 0)[:3]] if len(a) else [0, 0, 0]
+        sx, sy, sz = (sin_degrees(c) for c in angles)
+        cx, cy, cz = (cos_degrees(c) for c in angles)
+        rx = ((1, 0, 0), (0, cx, -sx), (0, sx, cx))
+        ry = ((cy, 0, sy), (0, 1, 0), (-sy, 0, cy))
+        rz = ((cz, -sz, 0), (sz, cz, 0), (0, 0, 1))
+        return _transform(call, _linear(_product3(rz, _product3(ry, rx))), children)
+    if not v.is_number(a):
+        return _transform(call, IDENTITY, children)
+    x, y, z = 0, 0, 1
+    if type(axis) is tuple and len(axis) == 3 and all(v.is_number(c) for c in axis):
+        x, y, z = axis
+        squared = x * x + y * y + z * z
+        if squared == 0:
+            x, y, z = 0, 0, 1
+        elif squared != 1:
+            length = math.sqrt(v.to_float(squared))
+            x, y, z = (v.to_float(c) / length for c in (x, y, z))
+    c, s = cos_degrees(a), sin_degrees(a)
+    t = 1 - c
+    m = (
+        (x * x * t + c, x * y * t - z * s, x * z * t + y * s),
+        (y * x * t + z * s, y * y * t + c, y * z * t - x * s),
+        (z * x * t - y * s, z * y * t + x * s, z * z * t + c),
+    )
+    return _transform(call, _linear(tuple(tuple(v.normalized(e) for e in r) for r in m)), children)
+
+
+def scale(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("v",))
+    children = _children(interpreter, call, inner)
+    factors = bound.get("v")
+    if v.is_number(factors):
+        factors = (factors,) * 3
+    elif type(factors) is tuple and len(factors) == 2 and all(v.is_number(c) for c in factors):
+        factors = (*factors, 1)
+    elif not (
+        type(factors) is tuple and len(factors) == 3 and all(v.is_number(c) for c in factors)
+    ):
+        factors = (1, 1, 1)
+    sx, sy, sz = factors
+    matrix = ((sx, 0, 0, 0), (0, sy, 0, 0), (0, 0, sz, 0), (0, 0, 0, 1))
+    return _transform(call, matrix, children)
+
+
+def mirror(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("v",))
+    children = _children(interpreter, call, inner)
+    normal = bound.get("v")
+    if type(normal) is tuple and len(normal) == 2:
+        normal = (*normal, 0)
+    if not (type(normal) is tuple and len(normal) == 3 and all(v.is_number(c) for c in normal)):
+        normal = (1, 0, 0)
+    squared = sum(c * c for c in normal)
+    if squared == 0:
+        return _transform(call, IDENTITY, children)
+    exact = all(type(c) is not float for c in normal)
+    m = tuple(
+        tuple(
+            v.normalized(
+                (1 if i == j else 0)
+                - (Fraction(2) if exact else 2.0) * normal[i] * normal[j] / squared
+            )
+            for j in range(3)
+        )
+        for i in range(3)
+    )
+    return _transform(call, _linear(m), children)
+
+
+def multmatrix(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("m",))
+    children = _children(interpreter, call, inner)
+    rows = [list(row) for row in IDENTITY]
+    m = bound.get("m")
+    if type(m) is tuple:
+        for i, row in enumerate(m[:4]):
+            if type(row) is tuple:
+                for j, value in enumerate(row[:4]):
+                    if v.is_number(value):
+                        rows[i][j] = value
+    return _transform(call, tuple(tuple(row) for row in rows), children)
+
+
+def resize(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("newsize", "auto", "convexity"))
+    children = _children(interpreter, call, inner)
+    size = bound.get("newsize")
+    if v.is_number(size):
+        size = (size,) * 3
+    size = tuple((*size, 0, 0, 0)[:3]) if type(size) is tuple else (0, 0, 0)
+    auto = bound.get("auto", False)
+    auto = (
+        tuple(bool(v.truthy(a)) for a in (*auto, False, False, False)[:3])
+        if type(auto) is tuple
+        else (v.truthy(auto),) * 3
+    )
+    params = [("newsize", size), ("auto", auto), ("convexity", _number(bound.get("convexity"), 0))]
+    return _node(call, "resize", params, children)
+
+
+def color(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("c", "alpha"))
+    children = _children(interpreter, call, inner)
+    rgba = _rgba(interpreter, call, bound.get("c"), bound.get("alpha"))
+    return _node(call, "color", [("c", rgba)], children)
+
+
+def _rgba(interpreter, call, c, alpha):
+    alpha = alpha if v.is_number(alpha) else 1
+    if type(c) is tuple and 3 <= len(c) <= 4 and all(v.is_number(x) for x in c):
+        return tuple(c) if len(c) == 4 else (*c, alpha)
+    if type(c) is str:
+        from matplotlib.colors import CSS4_COLORS, to_rgba
+
+        name = c.lower()
+        try:
+            if name.startswith("#"):
+                r, g, b, a = to_rgba(name)
+                return (r, g, b, a if len(name) in (5, 9) else alpha)
+            r, g, b, _ = to_rgba(CSS4_COLORS[name]) if name != "transparent" else (0, 0, 0, 0)
+            return (r, g, b, alpha if name != "transparent" else 0)
+        except (KeyError, ValueError):
+            interpreter.warn(f'Unable to parse color "{c}"', call.pos)
+    return (-1, -1, -1, alpha)
+
+
+# -- operations with children -----------------------------------------------------------------
+
+
+def _operation(name, parameters=()):
+    """A module that keeps its children under one node, with fixed parameters."""
+
+    def module(interpreter, call, scope):
+        bound, inner = bind(interpreter, call, scope, tuple(p for p, _ in parameters))
+        children = _children(interpreter, call, inner)
+        params = [(p, _number(bound.get(p), default)) for p, default in parameters]
+        return _node(call, name, params, children)
+
+    return module
+
+
+def offset(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("r", "delta", "chamfer"))
+    children = _children(interpreter, call, inner)
+    if v.is_number(bound.get("delta")) and not v.is_number(bound.get("r")):
+        params = [("delta", bound["delta"]), ("chamfer", _bool(bound.get("chamfer")))]
+    else:
+        params = [("r", _number(bound.get("r"), 1))]
+    return _node(call, "offset", [*params, *_fragments(inner)], children)
+
+
+def linear_extrude(interpreter, call, scope):
+    names = ("height", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin")
+    bound, inner = bind(interpreter, call, scope, names)
+    children = _children(interpreter, call, inner)
+    factor = bound.get("scale", 1)
+    if v.is_number(factor):
+        factor = (factor, factor)
+    elif not (type(factor) is tuple and len(factor) == 2):
+        factor = (1, 1)
+    params = [
+        ("height", _number(bound.get("height"), 100)),
+        ("center", _bool(bound.get("center"))),
+        ("convexity", _number(bound.get("convexity"), 1)),
+    ]
+    twist = _number(bound.get("twist"), 0)
+    if twist != 0:
+        params.append(("twist", twist))
+    if v.is_number(bound.get("slices")):
+        params.append(("slices", bound["slices"]))
+    params.append(("scale", factor))
+    return _node(call, "linear_extrude", [*params, *_fragments(inner)], children)
+
+
+def rotate_extrude(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("angle", "convexity", "file", "layer", "origin"))
+    children = _children(interpreter, call, inner)
+    params = [
+        ("angle", _number(bound.get("angle"), 360)),
+        ("convexity", _number(bound.get("convexity"), 2)),
+    ]
+    return _node(call, "rotate_extrude", [*params, *_fragments(inner)], children)
+
+
+def projection(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("cut", "convexity"))
+    children = _children(interpreter, call, inner)
+    params = [("cut", _bool(bound.get("cut"))), ("convexity", _number(bound.get("convexity"), 0))]
+    return _node(call, "projection", params, children)
+
+
+def import_(interpreter, call, scope):
+    names = (
+        "file",
+        "layer",
+        "convexity",
+        "origin",
+        "scale",
+        "width",
+        "height",
+        "filename",
+        "layername",
+        "center",
+        "dpi",
+        "id",
+    )
+    bound, inner = bind(interpreter, call, scope, names)
+    _no_children(interpreter, call)
+    file = bound.get("file", bound.get("filename"))
+    params = [
+        ("file", file),
+        ("layer", bound.get("layer", "")),
+        ("origin", bound.get("origin", (0, 0))),
+        ("scale", _number(bound.get("scale"), 1)),
+        ("convexity", _number(bound.get("convexity"), 1)),
+    ]
+    return _node(call, "import", [*params, *_fragments(inner)])
+
+
+def surface(interpreter, call, scope):
+    bound, inner = bind(interpreter, call, scope, ("file", "center", "convexity", "invert"))
+    _no_children(interpreter, call)
+    params = [
+        ("file", bound.get("file")),
+        ("center", _bool(bound.get("center"))),
+        ("invert", _bool(bound.get("invert"))),
+        ("convexity", _number(bound.get("convexity"), 1)),
+    ]
+    return _node(call, "surface", params)
+
+
+MODULES = {
+    "cube": cube,
+    "sphere": sphere,
+    "cylinder": cylinder,
+    "polyhedron": polyhedron,
+    "square": square,
+    "circle": circle,
+    "polygon": polygon,
+    "text": text,
+    "translate": translate,
+    "rotate": rotate,
+    "scale": scale,
+    "mirror": mirror,
+    "multmatrix": multmatrix,
+    "resize": resize,
+    "color": color,
+    "offset": offset,
+    "linear_extrude": linear_extrude,
+    "rotate_extrude": rotate_extrude,
+    "projection": projection,
+    "import": import_,
+    "surface": surface,
+    "group": _operation("group"),
+    "union": _operation("union"),
+    "difference": _operation("difference"),
+    "intersection": _operation("intersection"),
+    "hull": _operation("hull"),
+    "minkowski": _operation("minkowski", (("convexity", 0),)),
+    "render": _operation("render", (("convexity", 1),)),
+}
