@@ -158,10 +158,24 @@ def format_number(value) -> str:
 
 
 def show(value) -> str:
-    """A value as ``echo`` prints it: strings quoted."""
+    """A value as ``echo`` prints it: strings in quotes, as they are (OpenSCAD escapes nothing)."""
     if type(value) is str:
-        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+        return '"' + value + '"'
     return text(value)
+
+
+def literal(value) -> str:
+    r"""A value as OpenSCAD source that reads back as the same value: strings escaped.
+
+    >>> print(literal(("q\"q", 1 / 3)))
+    ["q\"q", 0.333333]
+    """
+    kind = type(value)
+    if kind is str:
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    if kind is tuple:
+        return "[" + ", ".join(literal(item) for item in value) + "]"
+    return show(value)
 
 
 def text(value) -> str:

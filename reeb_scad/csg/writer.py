@@ -18,7 +18,7 @@ multmatrix([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) {
 from __future__ import annotations
 
 from reeb_scad.csg.tree import Node
-from reeb_scad.values import show
+from reeb_scad.values import literal
 
 
 def to_csg(root: Node) -> str:
@@ -49,5 +49,5 @@ def _write(node: Node, depth: int, lines: list[str]) -> None:
 
 def _params(node: Node) -> str:
     if node.name == "multmatrix":
-        return show(node.param("m"))
-    return ", ".join(f"{name} = {show(value)}" for name, value in node.params)
+        return literal(node.param("m"))
+    return ", ".join(f"{name} = {literal(value)}" for name, value in node.params)

@@ -296,12 +296,9 @@ def _chr(interpreter, arguments, expr, scope):
 
 def _ord(interpreter, arguments, expr, scope):
     x = _one(arguments)
-    if type(x) is str and len(x) == 1:
-        return ord(x)
-    if type(x) is str:
-        _warn(interpreter, expr, f"ord() argument {v.show(x)} is not of length 1")
-    else:
-        _warn(interpreter, expr, f"ord() argument {v.show(x)} is not of type string")
+    if type(x) is str:  # OpenSCAD 2021.01 gives the first character's code point
+        return ord(x[0]) if x else None
+    _warn(interpreter, expr, f"ord() argument {v.show(x)} is not of type string")
     return None
 
 

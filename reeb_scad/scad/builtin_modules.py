@@ -199,8 +199,13 @@ def text(interpreter, call, scope):
     params = []
     for name, default in _TEXT:
         value = bound.get(name, default)
+        if name == "script" and name not in bound:
+            params.append((name, "Latn"))
+            continue
         if name == "text":
             value = v.text(value) if value is not None else ""
+        elif name == "script":  # OpenSCAD keeps a four-letter ISO 15924 tag
+            value = v.text(value)[:4].capitalize()
         params.append((name, value))
     return _node(call, "text", [*params, *_fragments(inner)])
 
@@ -347,10 +352,10 @@ def resize(interpreter, call, scope):
         size = (size,) * 3
     size = tuple((*size, 0, 0, 0)[:3]) if type(size) is tuple else (0, 0, 0)
     auto = bound.get("auto", False)
-    auto = (
-        tuple(bool(v.truthy(a)) for a in (*auto, False, False, False)[:3])
+    auto = (  # 0 or 1 per axis, as OpenSCAD keeps and writes them
+        tuple(int(v.truthy(a)) for a in (*auto, False, False, False)[:3])
         if type(auto) is tuple
-        else (v.truthy(auto),) * 3
+        else (int(v.truthy(auto)),) * 3
     )
     params = [("newsize", size), ("auto", auto), ("convexity", _number(bound.get("convexity"), 0))]
     return _node(call, "resize", params, children)
@@ -424,10 +429,12 @@ def linear_extrude(interpreter, call, scope):
     twist = _number(bound.get("twist"), 0)
     if twist != 0:
         params.append(("twist", twist))
-    if v.is_number(bound.get("slices")):
-        params.append(("slices", bound["slices"]))
     params.append(("scale", factor))
-    return _node(call, "linear_extrude", [*params, *_fragments(inner)], children)
+    if v.is_number(bound.get("slices")):  # then the slices, not $fn, say how fine
+        params.insert(-1, ("slices", bound["slices"]))
+    else:
+        params.extend(_fragments(inner))
+    return _node(call, "linear_extrude", params, children)
 
 
 def rotate_extrude(interpreter, call, scope):

@@ -145,6 +145,13 @@ class Expressions:
         for argument in arguments:
             if argument.name is None:
                 continue
+            if argument.name in inner.values:
+                self.warn(
+                    f"Ignoring duplicate variable assignment {argument.name} = "
+                    f"{v.show(self.eval(argument.value, inner))}",
+                    argument.pos,
+                )
+                continue
             inner.values[argument.name] = self.eval(argument.value, inner)
         return inner
 

@@ -39,7 +39,7 @@ SPECIAL_VARIABLES = {
     "$preview": False,
     "$vpr": (55, 0, 25),
     "$vpt": (0, 0, 0),
-    "$vpd": 140,
+    "$vpd": 500,
     "$vpf": 22.5,
     "$children": 0,
     "$parent_modules": 0,
