@@ -30,7 +30,9 @@ from reeb_scad.values import is_number, to_float
 #: Nodes that unite their children.
 _UNIONS = {"group", "union", "color", "render"}
 
-_WARNING_LINE = re.compile(r"^(WARNING|DEPRECATED): .*?(?: in file (?P<file>.*), line (?P<line>\d+))?$")
+_WARNING_LINE = re.compile(
+    r"^(WARNING|DEPRECATED): .*?(?: in file (?P<file>.*), line (?P<line>\d+))?$"
+)
 
 
 _PREFIX = re.compile(r"^(ECHO|WARNING|ERROR|TRACE|DEPRECATED|Compiling|Parsing)\b")

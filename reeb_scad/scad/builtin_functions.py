@@ -225,7 +225,9 @@ def _extreme(pick):
 
 
 def _rands(interpreter, arguments, expr, scope):
-    values = _numbers(arguments)
+    values = _positional(arguments, _RANDS, 4)
+    if values[3] is None:
+        values = values[:3]
     if len(values) < 3 or not all(v.is_number(x) for x in values[:3]):
         return None
     low, high, count = (v.to_float(x) for x in values[:3])
@@ -234,6 +236,9 @@ def _rands(interpreter, arguments, expr, scope):
     else:
         draw = random.random
     return tuple(low + (high - low) * draw() for _ in range(max(0, int(count))))
+
+
+_RANDS = ("min_value", "max_value", "value_count", "seed_value")
 
 
 class _Mt19937:
@@ -338,42 +343,72 @@ def _lookup(interpreter, arguments, expr, scope):
 
 
 def _search(interpreter, arguments, expr, scope):
-    values = _numbers(arguments) + [None, None, None, None]
-    needle, haystack, returns, column = values[:4]
+    """``search(match_value, string_or_vector, num_returns_per_match, index_col_num)``."""
+    needle, haystack, returns, column = _positional(arguments, _SEARCH, 4)
     returns = int(returns) if v.is_number(returns) else 1
     column = int(column) if v.is_number(column) else 0
     if type(haystack) not in (tuple, str):
-        return None
+        return ()
 
-    def key(item):
-        if type(haystack) is tuple and type(item) is tuple:
-            return item[column] if column < len(item) else None
-        return item
-
-    def matches(term):
+    def hits(term, whole: bool):
         found = []
-        for position, item in enumerate(haystack):
-            if v.equal(key(item), term):
+        for position, entry in enumerate(haystack):
+            if not whole and type(entry) is tuple:
+                entry = entry[column] if column < len(entry) else _MISSING
+            if entry is not _MISSING and v.equal(entry, term):
                 found.append(position)
                 if returns and len(found) >= returns:
                     break
         return found
 
-    if v.is_number(needle) or needle is None or type(needle) is bool:
-        found = matches(needle)
-        return tuple(found)
-    terms = list(needle) if type(needle) in (str, tuple) else [needle]
-    result = []
-    for term in terms:
-        found = matches(term)
-        if returns == 1:
-            if found:
-                result.append(found[0])
+    if type(needle) is str:
+        if type(haystack) is tuple:
+            for position, entry in enumerate(haystack):
+                if type(entry) is not tuple or len(entry) <= column:
+                    _warn(
+                        interpreter, expr,
+                        f"Invalid entry in search vector at index {position}, required number "
+                        f"of values in the entry: {column + 1}. Invalid entry: {v.show(entry)}",
+                    )
+                    return ()
+        result = []
+        for character in needle:
+            found = hits(character, whole=False)
+            if not found:
+                _warn(interpreter, expr, f"search term not found: {v.show(character)}")
+            if returns == 1:
+                result.extend(found[:1])
             else:
-                _warn(interpreter, expr, f"search term not found: {v.show(term)}")
-        else:
-            result.append(tuple(found))
-    return tuple(result)
+                result.append(tuple(found))
+        return tuple(result)
+    if type(needle) is tuple:
+        result = []
+        for term in needle:
+            found = hits(term, whole=type(term) is tuple)
+            if returns == 1:
+                result.append(found[0] if found else ())
+            else:
+                result.append(tuple(found))
+        return tuple(result)
+    return tuple(hits(needle, whole=False))
+
+
+_SEARCH = ("match_value", "string_or_vector", "num_returns_per_match", "index_col_num")
+_MISSING = object()
+
+
+def _positional(arguments, names: tuple[str, ...], count: int) -> list:
+    """Arguments in parameter order, named ones put in their place."""
+    values = [None] * count
+    position = 0
+    for name, value in arguments:
+        if name is None:
+            if position < count:
+                values[position] = value
+            position += 1
+        elif name in names:
+            values[names.index(name)] = value
+    return values
 
 
 def _norm(interpreter, arguments, expr, scope):

@@ -1,3 +1,4 @@
+# ruff: noqa: E501  (a table of programs, one per line)
 """Programs evaluated by us and by OpenSCAD 2021.01: the same tree, echoes and warnings.
 
 Each program is run through ``openscad -o out.csg`` and through our
@@ -46,21 +47,21 @@ PROGRAMS = [
     "echo(0.1 + 0.2, 1 / 3, 2 / 3, 100000, 1000000, 123456789, 0.00001, 0.000001, 1e20, 1.5e-7);",
     "echo([1, 2] + [3, 4], [1, 2, 3] - [1], [1, 2] * 3, 2 * [1, 2], [1, 2] * [3, 4], [6, 8] / 2);",
     "echo([[1, 2], [3, 4]] * [5, 6], [5, 6] * [[1, 2], [3, 4]], [[1, 2], [3, 4]] * [[5, 6], [7, 8]]);",
-    "echo(true + 1, \"a\" + 1, [1] + 1, undef + 1, -\"a\", -[1, \"a\"], !0, ![], ![0], !\"\");",
-    "echo(1 < 2, \"a\" < \"b\", [1, 2] < [1, 3], 1 < \"a\", undef == undef, [1, [2]] == [1, [2]]);",
-    "echo(1 == 1.0, \"1\" == 1, true == 1, [] == [], 1 != 2, true && 1, 0 || \"\");",
+    'echo(true + 1, "a" + 1, [1] + 1, undef + 1, -"a", -[1, "a"], !0, ![], ![0], !"");',
+    'echo(1 < 2, "a" < "b", [1, 2] < [1, 3], 1 < "a", undef == undef, [1, [2]] == [1, [2]]);',
+    'echo(1 == 1.0, "1" == 1, true == 1, [] == [], 1 != 2, true && 1, 0 || "");',
     "echo([0:3], [0:0.5:2], [3:1], [0:-1:-3], [for (i = [0:0.1:0.5]) i]);",
-    "v = [10, 20, 30]; echo(v[0], v[2], v[3], v[-1], v[1.7], v.x, v.y, v.z, \"abc\"[1], v[\"a\"]);",
-    "echo(true ? 1 : 2, 0 ? 1 : 2, [] ? 1 : 2, \"\" ? 1 : 2, \"0\" ? 1 : 2);",
+    'v = [10, 20, 30]; echo(v[0], v[2], v[3], v[-1], v[1.7], v.x, v.y, v.z, "abc"[1], v["a"]);',
+    'echo(true ? 1 : 2, 0 ? 1 : 2, [] ? 1 : 2, "" ? 1 : 2, "0" ? 1 : 2);',
     "echo(let (a = 1, b = a + 1, a = 5) [a, b]);",
-    "x = assert(1 < 2, \"fine\") 3; echo(x); y = echo(\"side\") 4; echo(y);",
-    "echo(str(1, \"a\", [1, 2], undef, true, 1 / 3), str(), str([0:2]));",
-    "echo(\"a\\tb\\nc\", \"q\\\"q\", \"\\u00e9\", \"\\x41\");",
+    'x = assert(1 < 2, "fine") 3; echo(x); y = echo("side") 4; echo(y);',
+    'echo(str(1, "a", [1, 2], undef, true, 1 / 3), str(), str([0:2]));',
+    'echo("a\\tb\\nc", "q\\"q", "\\u00e9", "\\x41");',
     # list comprehensions
     "echo([for (i = [0:4]) if (i % 2 == 0) i * i]);",
-    "echo([for (i = [0:2], j = [0:1]) [i, j]], [for (c = \"abc\") c]);",
+    'echo([for (i = [0:2], j = [0:1]) [i, j]], [for (c = "abc") c]);',
     "echo([for (a = 0, b = 1; a < 6; a = a + 1, b = b * 2) b]);",
-    "echo([each [1, 2], each \"ab\", each [0:2], each 5], [for (i = [0:3]) each [i, -i]]);",
+    'echo([each [1, 2], each "ab", each [0:2], each 5], [for (i = [0:3]) each [i, -i]]);',
     "echo([for (i = [0:5]) let (j = i * i) if (j > 4) j else -j]);",
     "echo([for (i = [0:2]) for (j = [0:i]) [i, j]]);",
     "echo([if (false) 1], [if (true) each [1, 2]], [1, if (true) 2 else 3, 4]);",
@@ -70,7 +71,7 @@ PROGRAMS = [
     "intersection_for (i = [0:2]) translate([i / 4, 0, 0]) cube(1);",
     "if (1 > 2) cube(1); else if (2 > 1) cube(2); else cube(3);",
     "if (false) cube(); if (true) {} if (false) {} else {}",
-    "let (a = 2, b = a * 2) cube([a, b, 1]); echo(\"x\") cube(1); assert(true) cube(2);",
+    'let (a = 2, b = a * 2) cube([a, b, 1]); echo("x") cube(1); assert(true) cube(2);',
     "*cube(1); %cube(2); #cube(3); translate([5, 0, 0]) %sphere(1);",
     "cube(1); !translate([2, 0, 0]) cube(2); cube(3);",
     "module m() { } m(); module n() echo(1); n(); union() { } group() cube();",
@@ -81,21 +82,22 @@ PROGRAMS = [
     "echo(asin(1), acos(0), atan(1), atan2(1, 1), atan2(-1, -1), asin(2));",
     "echo(floor(2.7), floor(-2.7), ceil(2.1), ceil(-2.1), round(2.5), round(-2.5), round(0.49));",
     "echo(pow(2, 8), pow(2, -1), sqrt(16), sqrt(2), sqrt(-1), exp(1), ln(exp(2)), log(1000), log(2, 8));",
-    "echo(len([1, 2, 3]), len(\"abcd\"), len([]), len(5), len(undef));",
-    "echo(concat([1, 2], [3], 4, [[5]]), concat(), concat(\"a\", [\"b\"]));",
+    'echo(len([1, 2, 3]), len("abcd"), len([]), len(5), len(undef));',
+    'echo(concat([1, 2], [3], 4, [[5]]), concat(), concat("a", ["b"]));',
     "echo(lookup(1.5, [[1, 10], [2, 20]]), lookup(0, [[1, 10], [2, 20]]), lookup(5, [[1, 10], [2, 20]]));",
-    "echo(chr(65), chr(72, 105), chr([65, 66]), chr([65:67]), ord(\"A\"), ord(\"é\"), ord(\"ab\"));",
-    "echo(search(\"a\", \"abcabc\"), search(\"a\", \"abcabc\", 0), search(3, [1, 3, 5, 3]), "
+    'echo(chr(65), chr(72, 105), chr([65, 66]), chr([65:67]), ord("A"), ord("é"), ord("ab"));',
+    'echo(search("a", "abcabc"), search("a", "abcabc", 0), search(3, [1, 3, 5, 3]), '
     "search(3, [1, 3, 5, 3], 0));",
-    "echo(search([\"b\", \"c\"], [[\"a\", 1], [\"b\", 2], [\"c\", 3]]), "
-    "search(\"bc\", [[\"a\", 1], [\"b\", 2], [\"c\", 3]]), search(\"z\", \"abc\"));",
+    'echo(search(["b", "c"], [["a", 1], ["b", 2], ["c", 3]]), '
+    'search("bc", [["a", 1], ["b", 2], ["c", 3]]), search("z", "abc"));',
+    'L = [[1,0,0],[0,1,0],[0,0,1]]; echo(search([[0,0,1]], L, num_returns_per_match=1)); echo(search([[0,0,1]], L, num_returns_per_match=1, index_col_num=undef)); echo(search([[0,0,1]], L, 0)); echo(search([[0,0,1]], L)); echo(search([1], L), search([1], L, 0, 1), search(1, L), search([[0,1,0]], L, 1, undef)); echo(search(["b"], ["a","b","c","b"], 0), search("b", ["a","b","c"]), search(["x"], ["a"]), search("ab", "abcab", 0)); echo(search([3, 9], [1,3,5]), search([[3]], [[1],[3]]), search(5, 7)); echo(search("a", [["a",1],["b",2]]), search(["a", "b"], [["a",1],["b",2]], 1, 0), search("abc", [["a",1],["b",2]])); ',
     "echo(norm([3, 4]), norm([1, 1]), cross([1, 0, 0], [0, 1, 0]), cross([1, 2], [3, 4]));",
     "echo(version(), version_num(), is_undef(undef), is_undef(1), is_num(1), is_num(0 / 0));",
-    "echo(is_list([]), is_list(\"a\"), is_string(\"a\"), is_bool(true), is_bool(1), "
+    'echo(is_list([]), is_list("a"), is_string("a"), is_bool(true), is_bool(1), '
     "is_function(function (x) x), is_function(1));",
     "echo(rands(0, 10, 3, 42), rands(5, 6, 2, 1), len(rands(0, 1, 4)));",
     # built-in modules and their resolved parameters
-    "cube(); cube(2); cube([1, 2, 3], center = true); cube(size = [1, 2, \"a\"]); cube(\"a\");",
+    'cube(); cube(2); cube([1, 2, 3], center = true); cube(size = [1, 2, "a"]); cube("a");',
     "sphere(); sphere(2); sphere(d = 3); sphere(r = 1, $fn = 6); sphere(1, $fa = 5, $fs = 0.5);",
     "cylinder(); cylinder(2, 1); cylinder(h = 2, r = 3); cylinder(h = 1, d = 4, center = true);",
     "cylinder(h = 2, r1 = 1, r2 = 0); cylinder(h = 2, d1 = 2, d2 = 4); cylinder(5, 1, 2, true);",
@@ -112,8 +114,8 @@ PROGRAMS = [
     "multmatrix([[1, 0, 0, 2], [0, 1, 0, 3], [0, 0, 1, 4], [0, 0, 0, 1]]) cube(); "
     "multmatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]) cube();",
     "resize([2, 3, 4]) cube(); resize([2, 0, 0], auto = true) sphere(1);",
-    "color(\"red\") cube(); color([0, 1, 0]) cube(); color(\"blue\", 0.5) cube(); "
-    "color([1, 0, 0, 0.3]) cube(); color(\"#ff8000\") cube();",
+    'color("red") cube(); color([0, 1, 0]) cube(); color("blue", 0.5) cube(); '
+    'color([1, 0, 0, 0.3]) cube(); color("#ff8000") cube();',
     "union() { cube(); sphere(); } difference() { cube(2); cube(1); } intersection() { cube(); }",
     "hull() { cube(); translate([2, 0, 0]) cube(); } minkowski() { cube(); sphere(0.1); }",
     "render() cube(); render(convexity = 3) cube();",
@@ -122,7 +124,7 @@ PROGRAMS = [
     "rotate_extrude() translate([2, 0]) circle(1); rotate_extrude(angle = 90, $fn = 12) square();",
     "offset(r = 1) square(); offset(delta = 1) square(); offset(delta = 1, chamfer = true) square();",
     "projection() cube(); projection(cut = true) sphere();",
-    "text(\"hi\"); text(\"hi\", size = 5, halign = \"center\", valign = \"top\");",
+    'text("hi"); text("hi", size = 5, halign = "center", valign = "top");',
     # numbers through transforms stay exact
     "for (i = [0:9]) translate([i * 0.1, 0, 0]) cube(0.1);",
     "translate([0.1, 0, 0]) translate([0.2, 0, 0]) cube(0.3);",
