@@ -349,8 +349,13 @@ def _compare_vectors(op: str, a: tuple, b: tuple, warn):
 
 
 def index(target, i):
-    """``target[i]``: an element of a vector, a character of a string, else undef."""
+    """``target[i]``: an element of a vector, a character of a string, else undef.
+
+    A range indexes as ``[begin, step, end]``, as in OpenSCAD 2021.01.
+    """
     kind = type(target)
+    if kind is Range:
+        target, kind = (target.start, target.step, target.end), tuple
     if (kind is tuple or kind is str) and is_number(i) and type(i) is not bool:
         if i != i or i < 0 or i >= len(target):
             return None

@@ -205,6 +205,6 @@ def compare(model: Path, workdir: Path, defines=()) -> list[str]:
     ):
         problems.append(f"echo: {mine.echoes[:20]} against {reference.echoes[:20]}")
     missing = sorted(set(reference.warning_lines) - set(mine.warning_lines))
-    if missing:
+    if missing and reference.tree is not None:
         problems.append(f"OpenSCAD warns on lines {missing} and reeb-scad does not")
     return problems

@@ -36,40 +36,69 @@ def _warn(interpreter, call, message: str) -> None:
 
 # -- trigonometry in degrees ----------------------------------------------------------------
 
-_EXACT_SIN = {
-    0: 0,
-    30: Fraction(1, 2),
-    90: 1,
-    150: Fraction(1, 2),
-    180: 0,
-    210: Fraction(-1, 2),
-    270: -1,
-    330: Fraction(-1, 2),
-}
+_EXACT_SIN = {0: 0, 30: Fraction(1, 2), 90: 1, 150: Fraction(1, 2), 180: 0,
+              210: Fraction(-1, 2), 270: -1, 330: Fraction(-1, 2)}
+_SQRT3_4 = math.sqrt(3) / 2
 
 
 def sin_degrees(x):
-    """sin of ``x`` degrees; exact where the value is rational."""
-    if type(x) is not float and x == x:
-        turn = x % 360
-        if turn in _EXACT_SIN:
-            return _EXACT_SIN[turn]
-    return math.sin(math.radians(v.to_float(x))) if math.isfinite(v.to_float(x)) else math.nan
+    """sin of ``x`` degrees as OpenSCAD computes it: exact at multiples of 30 and 45.
+
+    Exact numbers give exact results where the sine is rational; otherwise
+    this is OpenSCAD's own reduction to the first octant, bit for bit.
+    """
+    if type(x) is not float:
+        exact = _EXACT_SIN.get(x % 360)
+        if exact is not None:
+            return exact
+    x = math.fmod(v.to_float(x), 360.0)
+    if x != x or math.isinf(x):
+        return math.nan
+    if x < 0:
+        x += 360.0
+    oppose = x >= 180.0
+    if oppose:
+        x -= 180.0
+    if x > 90.0:
+        x = 180.0 - x
+    if x < 45.0:
+        y = 0.5 if x == 30.0 else math.sin(math.radians(x))
+    elif x == 45.0:
+        y = math.sqrt(0.5)
+    elif x == 60.0:
+        y = _SQRT3_4
+    else:
+        y = math.cos(math.radians(90.0 - x))
+    return -y if oppose else y
 
 
 def cos_degrees(x):
-    """cos of ``x`` degrees; exact where the value is rational."""
+    """cos of ``x`` degrees as OpenSCAD computes it; see :func:`sin_degrees`."""
     if type(x) is not float:
-        return sin_degrees(x + 90)
-    return math.cos(math.radians(x)) if math.isfinite(x) else math.nan
-
-
-def _trig(function):
-    def call(interpreter, arguments, expr, scope):
-        x = _one(arguments)
-        return function(x) if v.is_number(x) else None
-
-    return call
+        exact = _EXACT_SIN.get((x + 90) % 360)
+        if exact is not None:
+            return exact
+    x = math.fmod(v.to_float(x), 360.0)
+    if x != x or math.isinf(x):
+        return math.nan
+    if x < 0:
+        x += 360.0
+    oppose = False
+    if x >= 180.0:
+        x -= 180.0
+        oppose = True
+    if x > 90.0:
+        x = 180.0 - x
+        oppose = not oppose
+    if x > 45.0:
+        y = 0.5 if x == 60.0 else math.sin(math.radians(90.0 - x))
+    elif x == 45.0:
+        y = math.sqrt(0.5)
+    elif x == 30.0:
+        y = _SQRT3_4
+    else:
+        y = math.cos(math.radians(x))
+    return -y if oppose else y
 
 
 def _tan(x):
@@ -84,40 +113,31 @@ def _tan(x):
     return math.tan(math.radians(v.to_float(x)))
 
 
-def _inverse(function):
+def _numeric(name: str, function, arities=(1,)):
+    """A built-in of numbers, warning as OpenSCAD does on a wrong count or type."""
+
     def call(interpreter, arguments, expr, scope):
-        x = _one(arguments)
-        if not v.is_number(x):
+        values = _numbers(arguments)
+        if len(values) not in arities:
+            _warn(interpreter, expr, f"{name}() number of parameters does not match")
+            return None
+        if not all(v.is_number(x) for x in values):
+            _warn(interpreter, expr, f"{name}() parameter could not be converted")
             return None
         try:
-            return math.degrees(function(v.to_float(x)))
-        except ValueError:
+            return function(*values)
+        except (ValueError, OverflowError, ZeroDivisionError):
             return math.nan
 
     return call
 
 
-def _atan2(interpreter, arguments, expr, scope):
-    y, x = (_numbers(arguments) + [None, None])[:2]
-    if not (v.is_number(y) and v.is_number(x)):
-        return None
+def _degrees_of(function):
+    return lambda x: math.degrees(function(v.to_float(x)))
+
+
+def _atan2(y, x):
     return math.degrees(math.atan2(v.to_float(y), v.to_float(x)))
-
-
-# -- numbers --------------------------------------------------------------------------------
-
-
-def _float_function(function):
-    def call(interpreter, arguments, expr, scope):
-        x = _one(arguments)
-        if not v.is_number(x):
-            return None
-        try:
-            return function(v.to_float(x))
-        except (ValueError, OverflowError):
-            return math.nan if function is not math.exp else math.inf
-
-    return call
 
 
 def _exact_sqrt(x):
@@ -131,10 +151,7 @@ def _exact_sqrt(x):
     return None
 
 
-def _sqrt(interpreter, arguments, expr, scope):
-    x = _one(arguments)
-    if not v.is_number(x):
-        return None
+def _sqrt(x):
     exact = _exact_sqrt(x)
     if exact is not None:
         return exact
@@ -142,25 +159,14 @@ def _sqrt(interpreter, arguments, expr, scope):
     return math.sqrt(f) if f >= 0 else math.nan
 
 
-def _abs(interpreter, arguments, expr, scope):
-    x = _one(arguments)
-    return abs(x) if v.is_number(x) else None
-
-
-def _sign(interpreter, arguments, expr, scope):
-    x = _one(arguments)
-    if not v.is_number(x):
-        return None
+def _sign(x):
     if x != x:
         return math.nan
     return 1 if x > 0 else -1 if x < 0 else 0
 
 
-def _rounding(kind):
-    def call(interpreter, arguments, expr, scope):
-        x = _one(arguments)
-        if not v.is_number(x):
-            return None
+def _rounding(kind: str):
+    def rounded(x):
         if type(x) is float and not math.isfinite(x):
             return x
         if kind == "floor":
@@ -172,37 +178,26 @@ def _rounding(kind):
         half = Fraction(1, 2)
         return math.floor(x + half) if x >= 0 else -math.floor(-x + half)
 
-    return call
+    return rounded
 
 
-def _pow(interpreter, arguments, expr, scope):
-    a, b = (_numbers(arguments) + [None, None])[:2]
-    if not (v.is_number(a) and v.is_number(b)):
-        return None
-    return v.power(a, b)
-
-
-def _log(interpreter, arguments, expr, scope):
-    values = _numbers(arguments)
-    if len(values) == 2 and all(v.is_number(x) for x in values):
+def _logarithm(*values):
+    if len(values) == 2:
         base, x = (v.to_float(y) for y in values)
-        try:
-            return math.log(x) / math.log(base)
-        except (ValueError, ZeroDivisionError):
-            return math.nan
-    x = _one(arguments)
-    if not v.is_number(x):
-        return None
-    f = v.to_float(x)
-    return math.log10(f) if f > 0 else (-math.inf if f == 0 else math.nan)
+        return math.log(x) / math.log(base)
+    return _log_of(values[0], math.log10)
 
 
-def _ln(interpreter, arguments, expr, scope):
-    x = _one(arguments)
-    if not v.is_number(x):
-        return None
+def _log_of(x, function):
     f = v.to_float(x)
-    return math.log(f) if f > 0 else (-math.inf if f == 0 else math.nan)
+    return function(f) if f > 0 else (-math.inf if f == 0 else math.nan)
+
+
+def _exp(x):
+    try:
+        return math.exp(v.to_float(x))
+    except OverflowError:
+        return math.inf
 
 
 def _extreme(pick):
@@ -210,13 +205,16 @@ def _extreme(pick):
 
     def call(interpreter, arguments, expr, scope):
         values = _numbers(arguments)
-        if len(values) == 1 and type(values[0]) is tuple:
-            values = list(values[0])
         if not values:
-            _warn(interpreter, expr, f"{name}() parameter could not be converted")
+            _warn(interpreter, expr, f"{name}() number of parameters does not match")
             return None
-        numbers = [x for x in values if v.is_number(x)]
-        if len(numbers) != len(values):
+        if len(values) == 1 and type(values[0]) is tuple:
+            numbers = [x for x in values[0] if v.is_number(x)]  # others are skipped
+        elif all(v.is_number(x) for x in values):
+            numbers = values
+        else:
+            numbers = []
+        if not numbers:
             _warn(interpreter, expr, f"{name}() parameter could not be converted")
             return None
         return pick(numbers)
@@ -319,7 +317,10 @@ def _concat(interpreter, arguments, expr, scope):
 
 def _lookup(interpreter, arguments, expr, scope):
     key, table = (_numbers(arguments) + [None, None])[:2]
-    if not v.is_number(key) or type(table) is not tuple:
+    if not v.is_number(key):
+        _warn(interpreter, expr, f"lookup({v.show(key)}, ...) first argument is not a number")
+        return None
+    if type(table) is not tuple:
         return None
     points = [
         (row[0], row[1])
@@ -413,7 +414,10 @@ def _positional(arguments, names: tuple[str, ...], count: int) -> list:
 
 def _norm(interpreter, arguments, expr, scope):
     x = _one(arguments)
-    if type(x) is not tuple or not all(v.is_number(c) for c in x):
+    if type(x) is not tuple:
+        return None
+    if not all(v.is_number(c) for c in x):
+        _warn(interpreter, expr, "Incorrect arguments to norm()")
         return None
     squares = sum((c * c for c in x), 0)
     exact = _exact_sqrt(squares) if type(squares) is not float else None
@@ -421,7 +425,10 @@ def _norm(interpreter, arguments, expr, scope):
 
 
 def _cross(interpreter, arguments, expr, scope):
-    a, b = (_numbers(arguments) + [None, None])[:2]
+    if len(arguments) != 2:
+        _warn(interpreter, expr, "Invalid number of parameters for cross()")
+        return None
+    a, b = _numbers(arguments)
     if not (type(a) is tuple and type(b) is tuple and len(a) == len(b) and len(a) in (2, 3)):
         _warn(interpreter, expr, "Invalid vector parameter for cross()")
         return None
@@ -461,26 +468,26 @@ def _is(test):
 
 
 FUNCTIONS = {
-    "abs": _abs,
-    "sign": _sign,
+    "abs": _numeric("abs", abs),
+    "sign": _numeric("sign", _sign),
     "rands": _rands,
     "min": _extreme(min),
     "max": _extreme(max),
-    "sin": _trig(sin_degrees),
-    "cos": _trig(cos_degrees),
-    "tan": _trig(_tan),
-    "asin": _inverse(math.asin),
-    "acos": _inverse(math.acos),
-    "atan": _inverse(math.atan),
-    "atan2": _atan2,
-    "round": _rounding("round"),
-    "ceil": _rounding("ceil"),
-    "floor": _rounding("floor"),
-    "pow": _pow,
-    "sqrt": _sqrt,
-    "exp": _float_function(math.exp),
-    "ln": _ln,
-    "log": _log,
+    "sin": _numeric("sin", sin_degrees),
+    "cos": _numeric("cos", cos_degrees),
+    "tan": _numeric("tan", _tan),
+    "asin": _numeric("asin", _degrees_of(math.asin)),
+    "acos": _numeric("acos", _degrees_of(math.acos)),
+    "atan": _numeric("atan", _degrees_of(math.atan)),
+    "atan2": _numeric("atan2", _atan2, (2,)),
+    "round": _numeric("round", _rounding("round")),
+    "ceil": _numeric("ceil", _rounding("ceil")),
+    "floor": _numeric("floor", _rounding("floor")),
+    "pow": _numeric("pow", v.power, (2,)),
+    "sqrt": _numeric("sqrt", _sqrt),
+    "exp": _numeric("exp", _exp),
+    "ln": _numeric("ln", lambda x: _log_of(x, math.log)),
+    "log": _numeric("log", _logarithm, (1, 2)),
     "len": _len,
     "str": _str,
     "chr": _chr,

@@ -232,12 +232,12 @@ class Expressions:
         count = 0
         while v.truthy(self.eval(element.condition, state)):
             yield from self._generate(element.body, state)
+            # Updates run in order, each seeing the ones before it (BOSL2 relies on it).
             following = Scope(scope)
+            following.values.update(state.values)
             for argument in element.update:
                 if argument.name is not None:
-                    following.values[argument.name] = self.eval(argument.value, state)
-            for name, value in state.values.items():
-                following.values.setdefault(name, value)
+                    following.values[argument.name] = self.eval(argument.value, following)
             state = following
             count += 1
             if count > MAX_TAIL_CALLS:

@@ -8,9 +8,14 @@ there for how).  The programs cover each construct of the language: scoping,
 built-in function and module.
 """
 
+import tempfile
+from pathlib import Path
+
 import pytest
 from crosschecks.test_openscad_syntax import SNIPPETS, we_parse
 from differential import compare
+from hypothesis import given, settings
+from programs import programs
 
 PROGRAMS = [
     # assignments and scopes
@@ -61,6 +66,7 @@ PROGRAMS = [
     "echo([for (i = [0:4]) if (i % 2 == 0) i * i]);",
     'echo([for (i = [0:2], j = [0:1]) [i, j]], [for (c = "abc") c]);',
     "echo([for (a = 0, b = 1; a < 6; a = a + 1, b = b * 2) b]);",
+    "echo([for (i = 0, v = 1, w = 0; i < 4; i = i + 1, v = v + i, w = v * 10) [i, v, w]]);",
     'echo([each [1, 2], each "ab", each [0:2], each 5], [for (i = [0:3]) each [i, -i]]);',
     "echo([for (i = [0:5]) let (j = i * i) if (j > 4) j else -j]);",
     "echo([for (i = [0:2]) for (j = [0:i]) [i, j]]);",
@@ -91,6 +97,8 @@ PROGRAMS = [
     'echo(search(["b", "c"], [["a", 1], ["b", 2], ["c", 3]]), '
     'search("bc", [["a", 1], ["b", 2], ["c", 3]]), search("z", "abc"));',
     'L = [[1,0,0],[0,1,0],[0,0,1]]; echo(search([[0,0,1]], L, num_returns_per_match=1)); echo(search([[0,0,1]], L, num_returns_per_match=1, index_col_num=undef)); echo(search([[0,0,1]], L, 0)); echo(search([[0,0,1]], L)); echo(search([1], L), search([1], L, 0, 1), search(1, L), search([[0,1,0]], L, 1, undef)); echo(search(["b"], ["a","b","c","b"], 0), search("b", ["a","b","c"]), search(["x"], ["a"]), search("ab", "abcab", 0)); echo(search([3, 9], [1,3,5]), search([[3]], [[1],[3]]), search(5, 7)); echo(search("a", [["a",1],["b",2]]), search(["a", "b"], [["a",1],["b",2]], 1, 0), search("abc", [["a",1],["b",2]])); ',
+    "echo(abs(true)); echo(sign(\"a\")); echo(sin(\"a\")); echo(floor(undef)); echo(ceil([1])); echo(round(true)); echo(sqrt(\"x\")); echo(min(\"a\", 1)); echo(max([])); echo(max()); echo(min([1, \"a\"])); echo(norm(\"a\")); echo(norm([1, \"a\"])); echo(str()); echo(pow(\"a\", 2)); echo(exp(true)); echo(ln(\"a\"), log(\"a\")); echo(atan2(\"a\", 1)); echo(concat(1, \"a\")); echo(lookup(\"a\", [[1, 2]])); echo(chr(\"a\")); echo(rands(\"a\", 1, 1)); echo(abs(-0.5), abs()); echo(sign(), sin(), cross()); ",
+    "echo([0:2][0], [0:2][1], [0:2][2], [1:0.5:3][1], [1:0.5:3][2], [0:2][3], len([0:3]), [0:2].x);",
     "echo(norm([3, 4]), norm([1, 1]), cross([1, 0, 0], [0, 1, 0]), cross([1, 2], [3, 4]));",
     "echo(version(), version_num(), is_undef(undef), is_undef(1), is_num(1), is_num(0 / 0));",
     'echo(is_list([]), is_list("a"), is_string("a"), is_bool(true), is_bool(1), '
@@ -149,3 +157,12 @@ def test_defines_override_as_openscad(tmp_path):
     model = tmp_path / "model.scad"
     model.write_text("size = 1; echo(size, extra); cube(size);")
     assert compare(model, tmp_path, defines=("size=3", 'extra="x"')) == []
+
+
+@settings(max_examples=30, deadline=None)
+@given(source=programs())
+def test_random_programs_evaluate_as_openscad(source):
+    with tempfile.TemporaryDirectory() as folder:
+        model = Path(folder) / "model.scad"
+        model.write_text(source)
+        assert compare(model, Path(folder)) == []
