@@ -71,8 +71,12 @@ def flatten_children(node: Node, matrix: np.ndarray) -> list:
     return items
 
 
+class WorldMatrix(tuple):
+    """A product of printed matrices: compared within the rounding of its factors."""
+
+
 def _rounded(matrix: np.ndarray) -> tuple:
-    return tuple(tuple(float(x) for x in row) for row in matrix)
+    return WorldMatrix(tuple(float(x) for x in row) for row in matrix)
 
 
 def _plain(value):
@@ -85,6 +89,12 @@ def _plain(value):
 
 def same(a, b, path: str = "") -> str | None:
     """``None`` when two flattened trees agree, else where they first differ."""
+    if isinstance(a, WorldMatrix) and isinstance(b, WorldMatrix):
+        # Each printed factor is off by up to 5e-7 of its entries; the product,
+        # by that much of the largest entry for each factor on the way.
+        scale = 1 + max(abs(x) for row in (*a, *b) for x in row)
+        worst = max(abs(x - y) for r, s in zip(a, b) for x, y in zip(r, s))
+        return None if worst <= 2e-5 * scale else f"{path}: {a!r} against {b!r}"
     if isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
         if len(a) != len(b):
             return f"{path}: {len(a)} items against {len(b)}: {_short(a)} / {_short(b)}"

@@ -140,7 +140,7 @@ def _atan2(y, x):
     return math.degrees(math.atan2(v.to_float(y), v.to_float(x)))
 
 
-def _exact_sqrt(x):
+def exact_sqrt(x):
     """The square root of an exact number when it is exact, else ``None``."""
     if type(x) is float or x < 0:
         return None
@@ -152,7 +152,7 @@ def _exact_sqrt(x):
 
 
 def _sqrt(x):
-    exact = _exact_sqrt(x)
+    exact = exact_sqrt(x)
     if exact is not None:
         return exact
     f = v.to_float(x)
@@ -420,7 +420,7 @@ def _norm(interpreter, arguments, expr, scope):
         _warn(interpreter, expr, "Incorrect arguments to norm()")
         return None
     squares = sum((c * c for c in x), 0)
-    exact = _exact_sqrt(squares) if type(squares) is not float else None
+    exact = exact_sqrt(squares) if type(squares) is not float else None
     return exact if exact is not None else math.sqrt(v.to_float(squares))
 
 

@@ -13,12 +13,14 @@ false)``.  Transforms become ``multmatrix`` with the exact matrix:
 from __future__ import annotations
 
 import math
+import unicodedata
 from fractions import Fraction
+from pathlib import Path
 
 from reeb_scad import values as v
 from reeb_scad.csg.tree import IDENTITY, Node, translation
 from reeb_scad.scad import ast
-from reeb_scad.scad.builtin_functions import cos_degrees, sin_degrees
+from reeb_scad.scad.builtin_functions import cos_degrees, exact_sqrt, sin_degrees
 from reeb_scad.scad.scope import Scope
 
 _FRAGMENTS = ("$fn", "$fa", "$fs")
@@ -30,6 +32,7 @@ def bind(interpreter, call: ast.ModuleCall, scope: Scope, names: tuple[str, ...]
     The call's scope holds its ``$`` arguments, for the module and its children.
     """
     bound, dollars = interpreter.match_arguments(names, call.arguments, scope)
+    bound = {name: value for name, value in bound.items() if value is not None}  # as not given
     inner = Scope(scope)
     inner.values.update(dollars)
     return bound, inner
@@ -54,6 +57,13 @@ def _no_children(interpreter, call) -> None:
 
 def _number(value, default):
     return value if v.is_number(value) else default
+
+
+def _convexity(value, default: int) -> int:
+    """Convexity as OpenSCAD keeps it: a whole number, the fraction cut off."""
+    if v.is_number(value) and math.isfinite(v.to_float(value)):
+        return int(value)
+    return default
 
 
 def _bool(value) -> bool:
@@ -130,7 +140,7 @@ def polyhedron(interpreter, call, scope):
     params = [
         ("points", bound.get("points")),
         ("faces", faces),
-        ("convexity", _number(bound.get("convexity"), 1)),
+        ("convexity", _convexity(bound.get("convexity"), 1)),
     ]
     return _node(call, "polyhedron", params)
 
@@ -164,7 +174,7 @@ def polygon(interpreter, call, scope):
     params = [
         ("points", bound.get("points")),
         ("paths", bound.get("paths")),
-        ("convexity", _number(bound.get("convexity"), 1)),
+        ("convexity", _convexity(bound.get("convexity"), 1)),
     ]
     return _node(call, "polygon", params)
 
@@ -200,7 +210,9 @@ def text(interpreter, call, scope):
     for name, default in _TEXT:
         value = bound.get(name, default)
         if name == "script" and name not in bound:
-            params.append((name, "Latn"))
+            guessed = _script_of(v.text(bound.get("text", "")))
+            if guessed:
+                params.append((name, guessed))
             continue
         if name == "text":
             value = v.text(value) if value is not None else ""
@@ -208,6 +220,24 @@ def text(interpreter, call, scope):
             value = v.text(value)[:4].capitalize()
         params.append((name, value))
     return _node(call, "text", [*params, *_fragments(inner)])
+
+
+_SCRIPTS = {"LATIN": "Latn", "GREEK": "Grek", "CYRILLIC": "Cyrl", "ARABIC": "Arab",
+            "HEBREW": "Hebr", "CJK": "Hani", "HIRAGANA": "Hira", "KATAKANA": "Kana",
+            "HANGUL": "Hang", "THAI": "Thai", "DEVANAGARI": "Deva"}
+
+
+def _script_of(text: str) -> str:
+    """The script HarfBuzz finds for a text (its first letter's), as OpenSCAD writes it.
+
+    Digits, punctuation and symbols belong to no script; a text of only
+    those gets none, and OpenSCAD's ``.csg`` then leaves ``script`` out.
+    """
+    for character in text:
+        if unicodedata.category(character)[0] in "LM":
+            word = unicodedata.name(character, "").split(" ")[0]
+            return _SCRIPTS.get(word, "Zyyy")
+    return ""
 
 
 # -- transforms ---------------------------------------------------------------------------------
@@ -270,14 +300,19 @@ def rotate(interpreter, call, scope):
     if not v.is_number(a):
         return _transform(call, IDENTITY, children)
     x, y, z = 0, 0, 1
-    if type(axis) is tuple and len(axis) == 3 and all(v.is_number(c) for c in axis):
-        x, y, z = axis
+    if type(axis) is tuple and len(axis) in (2, 3) and all(v.is_number(c) for c in axis):
+        x, y, z = (*axis, 0)[:3]
         squared = x * x + y * y + z * z
-        if squared == 0:
-            x, y, z = 0, 0, 1
-        elif squared != 1:
+        if squared == 0:  # OpenSCAD turns nothing about a zero axis
+            return _transform(call, IDENTITY, children)
+        exact = exact_sqrt(squared)
+        if exact is not None:
+            x, y, z = (v.divide(c, exact) for c in (x, y, z))
+        else:
             length = math.sqrt(v.to_float(squared))
             x, y, z = (v.to_float(c) / length for c in (x, y, z))
+    elif axis is not None:
+        interpreter.warn(f"Problem converting rotate(..., v={v.show(axis)}) parameter", call.pos)
     c, s = cos_degrees(a), sin_degrees(a)
     t = 1 - c
     m = (
@@ -357,7 +392,7 @@ def resize(interpreter, call, scope):
         if type(auto) is tuple
         else (int(v.truthy(auto)),) * 3
     )
-    params = [("newsize", size), ("auto", auto), ("convexity", _number(bound.get("convexity"), 0))]
+    params = [("newsize", size), ("auto", auto), ("convexity", _convexity(bound.get("convexity"), 0))]
     return _node(call, "resize", params, children)
 
 
@@ -396,7 +431,7 @@ def _operation(name, parameters=()):
     def module(interpreter, call, scope):
         bound, inner = bind(interpreter, call, scope, tuple(p for p, _ in parameters))
         children = _children(interpreter, call, inner)
-        params = [(p, _number(bound.get(p), default)) for p, default in parameters]
+        params = [(p, _convexity(bound.get(p), default)) for p, default in parameters]
         return _node(call, name, params, children)
 
     return module
@@ -424,7 +459,7 @@ def linear_extrude(interpreter, call, scope):
     params = [
         ("height", _number(bound.get("height"), 100)),
         ("center", _bool(bound.get("center"))),
-        ("convexity", _number(bound.get("convexity"), 1)),
+        ("convexity", _convexity(bound.get("convexity"), 1)),
     ]
     twist = _number(bound.get("twist"), 0)
     if twist != 0:
@@ -438,19 +473,31 @@ def linear_extrude(interpreter, call, scope):
 
 
 def rotate_extrude(interpreter, call, scope):
-    bound, inner = bind(interpreter, call, scope, ("angle", "convexity", "file", "layer", "origin"))
+    names = ("file", "layer", "origin", "scale", "angle", "convexity")
+    bound, inner = bind(interpreter, call, scope, names)
+    angle = ("angle", _number(bound.get("angle"), 360))
+    convexity = ("convexity", _convexity(bound.get("convexity"), 2))
+    if "file" in bound:  # 2021.01's first parameter: rotate_extrude(360) reads a file "360"
+        interpreter.warn(
+            "DEPRECATED: Support for reading files in rotate_extrude will be removed in future "
+            "releases. Use a child import() instead.",
+            call.pos,
+        )
+        file = v.text(bound["file"])
+        params = [
+            ("file", file), ("layer", bound.get("layer", "")),
+            ("origin", bound.get("origin", (0, 0))), ("scale", _number(bound.get("scale"), 1)),
+            ("timestamp", _timestamp(call, file)), angle, convexity, *_fragments(inner),
+        ]
+        return _node(call, "rotate_extrude", params)
     children = _children(interpreter, call, inner)
-    params = [
-        ("angle", _number(bound.get("angle"), 360)),
-        ("convexity", _number(bound.get("convexity"), 2)),
-    ]
-    return _node(call, "rotate_extrude", [*params, *_fragments(inner)], children)
+    return _node(call, "rotate_extrude", [angle, convexity, *_fragments(inner)], children)
 
 
 def projection(interpreter, call, scope):
     bound, inner = bind(interpreter, call, scope, ("cut", "convexity"))
     children = _children(interpreter, call, inner)
-    params = [("cut", _bool(bound.get("cut"))), ("convexity", _number(bound.get("convexity"), 0))]
+    params = [("cut", _bool(bound.get("cut"))), ("convexity", _convexity(bound.get("convexity"), 0))]
     return _node(call, "projection", params, children)
 
 
@@ -477,9 +524,21 @@ def import_(interpreter, call, scope):
         ("layer", bound.get("layer", "")),
         ("origin", bound.get("origin", (0, 0))),
         ("scale", _number(bound.get("scale"), 1)),
-        ("convexity", _number(bound.get("convexity"), 1)),
+        ("convexity", _convexity(bound.get("convexity"), 1)),
     ]
-    return _node(call, "import", [*params, *_fragments(inner)])
+    params += [*_fragments(inner), ("timestamp", _timestamp(call, file))]
+    return _node(call, "import", params)
+
+
+def _timestamp(call, file) -> int:
+    """The file's modification time as OpenSCAD records it (0 when there is none)."""
+    if type(file) is not str:
+        return 0
+    folder = Path(call.pos.file).parent if call.pos.file else Path.cwd()
+    try:
+        return int((folder / file).stat().st_mtime)
+    except OSError:
+        return 0
 
 
 def surface(interpreter, call, scope):
@@ -489,7 +548,7 @@ def surface(interpreter, call, scope):
         ("file", bound.get("file")),
         ("center", _bool(bound.get("center"))),
         ("invert", _bool(bound.get("invert"))),
-        ("convexity", _number(bound.get("convexity"), 1)),
+        ("timestamp", _timestamp(call, bound.get("file"))),
     ]
     return _node(call, "surface", params)
 

@@ -37,7 +37,7 @@ SPECIAL_VARIABLES = {
     "$fs": 2,
     "$t": 0,
     "$preview": False,
-    "$vpr": (55, 0, 25),
+    "$vpr": (0, 0, 0),
     "$vpt": (0, 0, 0),
     "$vpd": 500,
     "$vpf": 22.5,
@@ -78,6 +78,7 @@ class Interpreter(Expressions):
             "echo": self._echo_module,
             "assert": self._assert_module,
             "let": self._let_module,
+            "assign": self._assign_module,
             "children": self._children,
         }
 
@@ -292,6 +293,18 @@ class Interpreter(Expressions):
 
     def _let_module(self, call: ast.ModuleCall, scope: Scope) -> Node:
         inner = self.assign_sequentially(call.arguments, scope)
+        return self.group(call, self.body(call.children, inner))
+
+    def _assign_module(self, call: ast.ModuleCall, scope: Scope) -> Node:
+        self.warn(
+            "DEPRECATED: The assign() module will be removed in future releases. "
+            "Use a regular assignment instead.",
+            call.pos,
+        )
+        inner = Scope(scope)
+        for argument in call.arguments:  # each sees the scope outside, not the others
+            if argument.name is not None:
+                inner.values[argument.name] = self.eval(argument.value, scope)
         return self.group(call, self.body(call.children, inner))
 
     def _echo_module(self, call: ast.ModuleCall, scope: Scope) -> Node | None:

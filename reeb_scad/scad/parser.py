@@ -62,7 +62,10 @@ _HEX_ESCAPE = re.compile(r"x[0-7][0-9a-fA-F]|u[0-9a-fA-F]{4}|U[0-9a-fA-F]{6}")
 def _unescape(body: str) -> str:
     """A string literal's text as OpenSCAD reads it: ``\\n \\t \\r \\" \\\\``,
     ``\\xHH`` (00 to 7F), ``\\uHHHH`` and ``\\UHHHHHH``; any other escaped
-    character stands for itself."""
+    character stands for itself.  A line break written inside the quotes is
+    dropped, as OpenSCAD 2021.01's lexer drops it."""
+    if "\n" in body or "\r" in body:
+        body = body.replace("\r", "").replace("\n", "")
     if "\\" not in body:
         return body
     out: list[str] = []

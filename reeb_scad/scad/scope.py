@@ -70,8 +70,8 @@ class Scope:
             found = getattr(scope, namespace).get(name)
             if found is not None:
                 return found
-            for library in scope.libraries:
-                found = library._find(namespace, name)
+            for library in scope.libraries:  # its own definitions: `use` is not transitive
+                found = getattr(library, namespace).get(name)
                 if found is not None:
                     return found
             scope = scope.parent

@@ -37,6 +37,8 @@ PROGRAMS = [
     "module m() { children(); } m() { x = 2; cube(x); }",
     "module p() echo(parent_module(0), parent_module(1), $parent_modules); module q() p(); q();",
     "$vpr = [1, 2, 3]; echo($vpr, $vpt, $vpd, $t, $fa, $fs, $fn);",
+    "echo($vpr, $vpt, $vpd, $vpf);",
+    "assign(a = 1, b = a) echo(a, b); rotate_extrude(360) circle(1);",
     # functions and recursion
     "function fact(n) = n <= 1 ? 1 : n * fact(n - 1); echo(fact(10), fact(20));",
     "function count(n, acc = 0) = n == 0 ? acc : count(n - 1, acc + 1); echo(count(50000));",
