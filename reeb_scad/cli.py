@@ -254,11 +254,14 @@ def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
 
 def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> int:
     picture = cache(picture)  # drawn once, for --png and --svg alike
-    outputs = [*outputs, *[
-        (path, writer.export(graph, picture))
-        for name, writer in WRITERS.items()
-        if (path := getattr(args, name))
-    ]]
+    outputs = [
+        *outputs,
+        *[
+            (path, writer.export(graph, picture))
+            for name, writer in WRITERS.items()
+            if (path := getattr(args, name))
+        ],
+    ]
     if outputs:
         write_outputs(outputs, sys.stdout.buffer)
     elif not args.trace:

@@ -42,9 +42,7 @@ def model_and_graph(model: Model, graph: nx.MultiDiGraph, axis: int, title: str 
 def mesh_and_graph(mesh, graph: nx.MultiDiGraph, axis: int, title: str = "") -> Drawing:
     """A triangle mesh in 3D beside its Reeb graph."""
     fig = new_figure(figsize=(10, 5))
-    ax3d = draw_mesh(
-        mesh.vertices, mesh.triangles, axis, fig.add_subplot(1, 2, 1, projection="3d")
-    )
+    ax3d = draw_mesh(mesh.vertices, mesh.triangles, axis, fig.add_subplot(1, 2, 1, projection="3d"))
     ax3d.set_title(title or "mesh", fontsize=10)
     ax = draw_reeb_graph(graph, fig.add_subplot(1, 2, 2), title=graph_title(graph))
     return Drawing(fig, {"triangles": ax3d, "graph": ax})

@@ -335,15 +335,7 @@ Expr = (
 )
 Comprehension = ForElement | ForCElement | IfElement | EachElement | LetElement
 Statement = (
-    ModuleCall
-    | Modifier
-    | IfElse
-    | Block
-    | Assignment
-    | ModuleDef
-    | FunctionDef
-    | Include
-    | Use
+    ModuleCall | Modifier | IfElse | Block | Assignment | ModuleDef | FunctionDef | Include | Use
 )
 
 

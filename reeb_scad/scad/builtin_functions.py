@@ -36,8 +36,16 @@ def _warn(interpreter, call, message: str) -> None:
 
 # -- trigonometry in degrees ----------------------------------------------------------------
 
-_EXACT_SIN = {0: 0, 30: Fraction(1, 2), 90: 1, 150: Fraction(1, 2), 180: 0,
-              210: Fraction(-1, 2), 270: -1, 330: Fraction(-1, 2)}
+_EXACT_SIN = {
+    0: 0,
+    30: Fraction(1, 2),
+    90: 1,
+    150: Fraction(1, 2),
+    180: 0,
+    210: Fraction(-1, 2),
+    270: -1,
+    330: Fraction(-1, 2),
+}
 _SQRT3_4 = math.sqrt(3) / 2
 
 
@@ -367,7 +375,8 @@ def _search(interpreter, arguments, expr, scope):
             for position, entry in enumerate(haystack):
                 if type(entry) is not tuple or len(entry) <= column:
                     _warn(
-                        interpreter, expr,
+                        interpreter,
+                        expr,
                         f"Invalid entry in search vector at index {position}, required number "
                         f"of values in the entry: {column + 1}. Invalid entry: {v.show(entry)}",
                     )

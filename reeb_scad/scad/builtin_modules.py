@@ -31,7 +31,8 @@ def bind(interpreter, call: ast.ModuleCall, scope: Scope, names: tuple[str, ...]
 
     The call's scope holds its ``$`` arguments, for the module and its children.
     """
-    bound, dollars = interpreter.match_arguments(names, call.arguments, scope)
+    # Built-ins without parameters (union, hull, ...) take anything without a word.
+    bound, dollars = interpreter.match_arguments(names, call.arguments, scope, quiet=not names)
     bound = {name: value for name, value in bound.items() if value is not None}  # as not given
     inner = Scope(scope)
     inner.values.update(dollars)
@@ -222,9 +223,19 @@ def text(interpreter, call, scope):
     return _node(call, "text", [*params, *_fragments(inner)])
 
 
-_SCRIPTS = {"LATIN": "Latn", "GREEK": "Grek", "CYRILLIC": "Cyrl", "ARABIC": "Arab",
-            "HEBREW": "Hebr", "CJK": "Hani", "HIRAGANA": "Hira", "KATAKANA": "Kana",
-            "HANGUL": "Hang", "THAI": "Thai", "DEVANAGARI": "Deva"}
+_SCRIPTS = {
+    "LATIN": "Latn",
+    "GREEK": "Grek",
+    "CYRILLIC": "Cyrl",
+    "ARABIC": "Arab",
+    "HEBREW": "Hebr",
+    "CJK": "Hani",
+    "HIRAGANA": "Hira",
+    "KATAKANA": "Kana",
+    "HANGUL": "Hang",
+    "THAI": "Thai",
+    "DEVANAGARI": "Deva",
+}
 
 
 def _script_of(text: str) -> str:
@@ -392,7 +403,11 @@ def resize(interpreter, call, scope):
         if type(auto) is tuple
         else (int(v.truthy(auto)),) * 3
     )
-    params = [("newsize", size), ("auto", auto), ("convexity", _convexity(bound.get("convexity"), 0))]
+    params = [
+        ("newsize", size),
+        ("auto", auto),
+        ("convexity", _convexity(bound.get("convexity"), 0)),
+    ]
     return _node(call, "resize", params, children)
 
 
@@ -485,9 +500,14 @@ def rotate_extrude(interpreter, call, scope):
         )
         file = v.text(bound["file"])
         params = [
-            ("file", file), ("layer", bound.get("layer", "")),
-            ("origin", bound.get("origin", (0, 0))), ("scale", _number(bound.get("scale"), 1)),
-            ("timestamp", _timestamp(call, file)), angle, convexity, *_fragments(inner),
+            ("file", file),
+            ("layer", bound.get("layer", "")),
+            ("origin", bound.get("origin", (0, 0))),
+            ("scale", _number(bound.get("scale"), 1)),
+            ("timestamp", _timestamp(call, file)),
+            angle,
+            convexity,
+            *_fragments(inner),
         ]
         return _node(call, "rotate_extrude", params)
     children = _children(interpreter, call, inner)
@@ -497,7 +517,10 @@ def rotate_extrude(interpreter, call, scope):
 def projection(interpreter, call, scope):
     bound, inner = bind(interpreter, call, scope, ("cut", "convexity"))
     children = _children(interpreter, call, inner)
-    params = [("cut", _bool(bound.get("cut"))), ("convexity", _convexity(bound.get("convexity"), 0))]
+    params = [
+        ("cut", _bool(bound.get("cut"))),
+        ("convexity", _convexity(bound.get("convexity"), 0)),
+    ]
     return _node(call, "projection", params, children)
 
 
@@ -523,6 +546,10 @@ def import_(interpreter, call, scope):
         ("file", file),
         ("layer", bound.get("layer", "")),
         ("origin", bound.get("origin", (0, 0))),
+    ]
+    if type(file) is str and file.lower().endswith(".svg"):
+        params += [("center", _bool(bound.get("center"))), ("dpi", _number(bound.get("dpi"), 72))]
+    params += [
         ("scale", _number(bound.get("scale"), 1)),
         ("convexity", _convexity(bound.get("convexity"), 1)),
     ]

@@ -347,12 +347,13 @@ class Expressions:
                 )
         return frame
 
-    def match_arguments(self, names: tuple[str, ...], arguments, scope: Scope):
+    def match_arguments(self, names: tuple[str, ...], arguments, scope: Scope, quiet=False):
         """``(values by parameter name, $ arguments)`` of a call, evaluated in ``scope``.
 
         Positional arguments fill the parameters in order; a named one for a
         parameter already given warns and wins; unknown names and surplus
-        positional arguments warn, with OpenSCAD's words.
+        positional arguments warn, with OpenSCAD's words (``quiet``: never,
+        as for OpenSCAD's built-in modules that take no parameters).
         """
         given: dict = {}
         dollars: dict = {}
@@ -362,7 +363,7 @@ class Expressions:
             if name is None:
                 if positional < len(names):
                     given[names[positional]] = self.eval(argument.value, scope)
-                elif positional == len(names) and names:
+                elif positional == len(names) and not quiet:
                     self.warn("Too many unnamed arguments supplied", argument.pos)
                 positional += 1
             elif name[:1] == "$":
@@ -371,7 +372,7 @@ class Expressions:
                 if name in given:
                     self.warn(f"argument {name} supplied more than once", argument.pos)
                 given[name] = self.eval(argument.value, scope)
-            elif names:  # modules without parameters (union, hull, ...) take anything
+            elif not quiet:
                 self.warn(f"variable {name} not specified as parameter", argument.pos)
         return given, dollars
 

@@ -165,7 +165,13 @@ class _Sweep:
     def _apply(self, batch: _Batch) -> None:
         """Compute a batch's windows, then apply its heights in turn."""
         seen = _levels(
-            self.rects, self.low_a, self.high_a, batch.near, batch.counts, batch.t, batch.lo,
+            self.rects,
+            self.low_a,
+            self.high_a,
+            batch.near,
+            batch.counts,
+            batch.t,
+            batch.lo,
             batch.hi,
         )
         at = 0
