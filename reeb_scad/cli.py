@@ -37,15 +37,19 @@ examples:
                                            the sweep step by step (the paper's Figure 8)
   reeb-scad model.off                      a mesh file (.off .stl .obj .ply): mesh method
   cat model.scad | reeb-scad -             read the model from standard input
+  reeb-scad model.scad --csg out.csg       the evaluated CSG tree, as OpenSCAD's .csg
+  reeb-scad model.scad -D size=3           override an assignment, as OpenSCAD's -D
 
-The model is a union of cubes: cube, translate and union (and blocks) of
-OpenSCAD, with literal arguments.  Boxes are connected through a shared face
-or volume, never through an edge or corner alone.  The solid graph follows
-the cross-sections; the surface graph follows their boundary curves, which
-is what mesh methods compute (the two differ where a cross-section has a
-hole).  A sweep running longer than two seconds reports its progress on
-standard error.  Exit status: 0 done, 1 bad input or output (or, with
---compare, methods that disagree for no known reason), 2 bad usage.
+The model is an OpenSCAD 2021.01 program, evaluated as OpenSCAD does (modules,
+functions, loops, include and use through OPENSCADPATH, echo on standard
+error); the sweep reads the boxes of its CSG tree: cubes under translations,
+in unions.  Boxes are connected through a shared face or volume, never
+through an edge or corner alone.  The solid graph follows the cross-sections;
+the surface graph follows their boundary curves, which is what mesh methods
+compute (the two differ where a cross-section has a hole).  A sweep running
+longer than two seconds reports its progress on standard error.  Exit status:
+0 done, 1 bad input or output (or, with --compare, methods that disagree for
+no known reason), 2 bad usage.
 """
 
 MAX_WARNINGS = 20
@@ -76,7 +80,7 @@ class _Progress:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="reeb-scad",
-        description="Exact Reeb graph of an OpenSCAD model of cubes, computed from the CSG.",
+        description="Exact Reeb graph of an OpenSCAD model, computed from the CSG.",
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

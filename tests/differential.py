@@ -122,7 +122,8 @@ def _short(value) -> str:
 def theirs(model: Path, workdir: Path, defines=()) -> Run:
     """OpenSCAD's run: its ``.csg`` read back and flattened, its echo and warning lines."""
     out = workdir / "theirs.csg"
-    command = [openscad(), "-o", str(out)]
+    # $preview is false for us, as in OpenSCAD's renders (its .csg export alone says true).
+    command = [openscad(), "-o", str(out), "-D", "$preview=false"]
     for define in defines:
         command += ["-D", define]
     done = subprocess.run(

@@ -237,11 +237,25 @@ def _rands(interpreter, arguments, expr, scope):
     if len(values) < 3 or not all(v.is_number(x) for x in values[:3]):
         return None
     low, high, count = (v.to_float(x) for x in values[:3])
+    low, high = min(low, high), max(low, high)
     if len(values) > 3 and v.is_number(values[3]):
-        draw = _Mt19937(int(v.to_float(values[3])) & 0xFFFFFFFF).canonical
+        draw = _Mt19937(_seed(v.to_float(values[3]))).canonical
     else:
         draw = random.random
     return tuple(low + (high - low) * draw() for _ in range(max(0, int(count))))
+
+
+def _seed(value: float) -> int:
+    """The Mersenne Twister's seed OpenSCAD 2021.01 makes of a whole-number seed.
+
+    Measured on the binary: the seed is taken modulo 2^31 - 1, keeping its sign,
+    and wraps to 32 bits (-1 seeds as 4294967295).  A seed with a fraction
+    seeds differently in OpenSCAD, in a way not reproduced here: the numbers
+    are deterministic but not OpenSCAD's.
+    """
+    if not math.isfinite(value):
+        return 0
+    return int(math.fmod(math.trunc(value), 2147483647)) & 0xFFFFFFFF
 
 
 _RANDS = ("min_value", "max_value", "value_count", "seed_value")

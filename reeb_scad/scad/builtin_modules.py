@@ -238,6 +238,16 @@ _SCRIPTS = {
 }
 
 
+_LATIN = ((0x41, 0x5A), (0x61, 0x7A), (0xAA, 0xAA), (0xBA, 0xBA), (0xC0, 0xD6), (0xD8, 0xF6),
+          (0xF8, 0x24F), (0x1E00, 0x1EFF), (0x2C60, 0x2C7F), (0xA720, 0xA7FF), (0xFF21, 0xFF3A),
+          (0xFF41, 0xFF5A))
+
+
+def _is_latin(code: int) -> bool:
+    """In Unicode's Latin script (which Python's unicodedata does not name)."""
+    return any(low <= code <= high for low, high in _LATIN)
+
+
 def _script_of(text: str) -> str:
     """The script HarfBuzz finds for a text (its first letter's), as OpenSCAD writes it.
 
@@ -245,6 +255,8 @@ def _script_of(text: str) -> str:
     those gets none, and OpenSCAD's ``.csg`` then leaves ``script`` out.
     """
     for character in text:
+        if _is_latin(ord(character)):
+            return "Latn"
         if unicodedata.category(character)[0] in "LM":
             word = unicodedata.name(character, "").split(" ")[0]
             return _SCRIPTS.get(word, "Zyyy")

@@ -25,7 +25,7 @@ from reeb_scad.errors import Diagnostic, ScadRuntimeError, SourcePos
 from reeb_scad.scad import ast
 from reeb_scad.scad.builtin_functions import FUNCTIONS
 from reeb_scad.scad.builtin_modules import MODULES
-from reeb_scad.scad.expressions import MAX_DEPTH, Expressions
+from reeb_scad.scad.expressions import MAX_MODULE_DEPTH, Expressions
 from reeb_scad.scad.libraries import Libraries
 from reeb_scad.scad.scope import CHILDREN, Scope
 
@@ -242,13 +242,13 @@ class Interpreter(Expressions):
         frame.values["$children"] = len(self.plan(call.children).instantiations)
         self.module_stack.append(call.name)
         frame.values["$parent_modules"] = len(self.module_stack)
-        self.depth += 1
+        self.module_depth += 1
         try:
-            if self.depth > MAX_DEPTH:
+            if self.module_depth > MAX_MODULE_DEPTH:
                 raise ScadRuntimeError(f"Recursion detected calling module '{call.name}'", call.pos)
             children = self.body(definition.body, frame)
         finally:
-            self.depth -= 1
+            self.module_depth -= 1
             self.module_stack.pop()
         return Node("group", children=tuple(children), pos=call.pos, call=call.name)
 

@@ -37,7 +37,7 @@ PROGRAMS = [
     "module m() { children(); } m() { x = 2; cube(x); }",
     "module p() echo(parent_module(0), parent_module(1), $parent_modules); module q() p(); q();",
     "$vpr = [1, 2, 3]; echo($vpr, $vpt, $vpd, $t, $fa, $fs, $fn);",
-    "echo($vpr, $vpt, $vpd, $vpf);",
+    "echo($vpr, $vpt, $vpd, $vpf, $preview); if ($preview) cube(); else sphere();",
     "assign(a = 1, b = a) echo(a, b); rotate_extrude(360) circle(1);",
     # functions and recursion
     "function fact(n) = n <= 1 ? 1 : n * fact(n - 1); echo(fact(10), fact(20));",
@@ -46,6 +46,7 @@ PROGRAMS = [
     "f = function (x) x + 1; function f(x) = x * 10; echo(f(1));",
     "adder = function (a) function (b) a + b; echo(adder(2)(3));",
     "function apply(f, x) = f(x); echo(apply(function (v) v * v, 7));",
+    "function f(n) = n == 0 ? 0 : 1 + f(n - 1); echo(f(9000)); module m(n) { if (n > 0) m(n - 1); else echo(\"deep\"); } m(3900);",
     "module tree(n) { cube(1); if (n > 0) translate([0, 0, 1]) tree(n - 1); } tree(5);",
     "module sq(n) { if (n > 0) for (i = [0:1]) translate([i * 3 ^ (n - 1), 0, 0]) sq(n - 1); "
     "else cube(1); } sq(3);",
@@ -106,6 +107,7 @@ PROGRAMS = [
     'echo(is_list([]), is_list("a"), is_string("a"), is_bool(true), is_bool(1), '
     "is_function(function (x) x), is_function(1));",
     "echo(rands(0, 10, 3, 42), rands(5, 6, 2, 1), len(rands(0, 1, 4)));",
+    "echo(rands(5, 1, 2, 4), rands(0, 1, 2, -3), rands(0, 1, 2, 1e10), rands(0, 1, 1, 2147483648), rands(0, 1, 0.5, 4), rands(0, 1, 2.9, 4));",
     # built-in modules and their resolved parameters
     'cube(); cube(2); cube([1, 2, 3], center = true); cube(size = [1, 2, "a"]); cube("a");',
     "sphere(); sphere(2); sphere(d = 3); sphere(r = 1, $fn = 6); sphere(1, $fa = 5, $fs = 0.5);",

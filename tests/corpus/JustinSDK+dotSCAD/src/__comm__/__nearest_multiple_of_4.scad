@@ -1,0 +1,3 @@
+function __nearest_multiple_of_4(n) =
+    let(remain = n % 4)
+    remain > 1 ? n - remain + 4 : n - remain;

@@ -1,0 +1,1 @@
+function __ra_to_xy(r, a) = [r * cos(a), r * sin(a)];

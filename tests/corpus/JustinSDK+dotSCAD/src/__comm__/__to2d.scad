@@ -1,0 +1,1 @@
+function __to2d(p) = [p.x, p.y];

@@ -1,0 +1,1 @@
+function __to3d(p) = [each p, 0];

@@ -1,0 +1,1 @@
+function __to_degree(radians) = radians * 57.29577951308233;

@@ -1,0 +1,3 @@
+use <functions.scad>
+
+plate();

@@ -1,0 +1,3 @@
+use <threadlib/threadlib.scad>;
+
+tap("G1/2", 5);

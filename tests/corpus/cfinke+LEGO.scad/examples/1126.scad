@@ -1,0 +1,8 @@
+use <../LEGO.scad>;
+
+block(
+    width=1,
+    length=2,
+	type="round-tile",
+	height=1/3
+);

@@ -1,0 +1,7 @@
+use <../LEGO.scad>;
+
+block(
+    width=6,
+    length=2,
+    type="slope"
+);

@@ -1,0 +1,7 @@
+use <../LEGO.scad>;
+
+block(
+    width=1,
+    length=2,
+    height=1/3
+);

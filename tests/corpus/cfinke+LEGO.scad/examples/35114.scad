@@ -1,0 +1,8 @@
+use <../LEGO.scad>;
+
+block(
+    width=2,
+    length=3,
+	brand="duplo",
+	type="slope"
+);

@@ -1,0 +1,6 @@
+use <../LEGO.scad>;
+
+block(
+    width=1,
+    length=12
+);

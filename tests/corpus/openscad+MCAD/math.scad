@@ -1,0 +1,6 @@
+// MIT license
+
+include <constants.scad>
+
+function deg(angle) = 360*angle/TAU;
+

@@ -1,0 +1,1 @@
+linear_extrude(3) text("Hello World!", size=10);
