@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 import re
 import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -203,6 +204,15 @@ def ours(model: Path, defines=()) -> Run:
 
 def compare(model: Path, workdir: Path, defines=()) -> list[str]:
     """What differs between OpenSCAD's evaluation of a file and ours (empty: nothing)."""
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(limit, 100_000))  # trees of recursive modules nest deeply
+    try:
+        return _compare(model, workdir, defines)
+    finally:
+        sys.setrecursionlimit(limit)
+
+
+def _compare(model: Path, workdir: Path, defines) -> list[str]:
     mine, reference = ours(model, defines), theirs(model, workdir, defines)
     problems = []
     if (reference.tree is None) != (mine.tree is None):

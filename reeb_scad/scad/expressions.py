@@ -222,7 +222,7 @@ class Expressions:
             )
             if type(value) in (tuple, str, v.Range):
                 yield from v.iterate(value)
-            else:
+            elif value is not None:  # `each undef` adds nothing
                 yield value
         elif kind is ast.LetElement:
             yield from self._generate(
@@ -340,7 +340,11 @@ class Expressions:
         Defaults are evaluated in the scope of the definition, where the other
         parameters are not seen (``module m(a, b = a)`` gives ``b`` undef).
         """
-        frame = Scope(home, dynamic=caller)
+        dynamic = caller
+        if home.dollars:  # a used file's `$` variables shadow the caller's, as in 2021.01
+            dynamic = Scope(None, dynamic=caller)
+            dynamic.values = home.dollars
+        frame = Scope(home, dynamic=dynamic)
         given, dollars = self.match_arguments(tuple(p.name for p in parameters), arguments, caller)
         frame.values.update(dollars)
         frame.values.update(given)

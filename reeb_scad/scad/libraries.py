@@ -89,5 +89,7 @@ class Libraries:
             scope = Scope(None)
             scope.values.update(SPECIAL_VARIABLES)
             self._used[key] = scope  # before running it: a file may use itself
-            interpreter.prepare(self.read(path).body, scope)
+            plan = interpreter.prepare(self.read(path).body, scope)
+            own = [a.name for a in plan.assignments if a.name[:1] == "$"]
+            scope.dollars = {name: scope.values[name] for name in own} or None
         return scope

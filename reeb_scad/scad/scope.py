@@ -26,7 +26,7 @@ _MISSING = object()
 class Scope:
     """Variables, functions and modules defined in one scope."""
 
-    __slots__ = ("values", "functions", "modules", "parent", "dynamic", "libraries")
+    __slots__ = ("values", "functions", "modules", "parent", "dynamic", "libraries", "dollars")
 
     def __init__(self, parent: Scope | None, dynamic: Scope | None = None) -> None:
         self.values: dict[str, object] = {}
@@ -35,6 +35,9 @@ class Scope:
         self.parent = parent
         self.dynamic = parent if dynamic is None else dynamic
         self.libraries: tuple[Scope, ...] = ()  # files brought in by `use`, searched last
+        # A used file's own top-level `$` assignments: OpenSCAD 2021.01 puts them
+        # in front of the caller's for every call of the file's functions and modules.
+        self.dollars: dict | None = None
 
     def lookup(self, name: str, default=None):
         """The value of variable ``name``, or ``default`` where it is not defined."""

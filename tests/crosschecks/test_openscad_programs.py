@@ -46,7 +46,9 @@ PROGRAMS = [
     "f = function (x) x + 1; function f(x) = x * 10; echo(f(1));",
     "adder = function (a) function (b) a + b; echo(adder(2)(3));",
     "function apply(f, x) = f(x); echo(apply(function (v) v * v, 7));",
-    "function f(n) = n == 0 ? 0 : 1 + f(n - 1); echo(f(9000)); module m(n) { if (n > 0) m(n - 1); else echo(\"deep\"); } m(3900);",
+    "function f(n) = n == 0 ? 0 : 1 + f(n - 1); echo(f(5000)); module m(n) { if (n > 0) m(n - 1); else echo(\"deep\"); } m(2000);",
+    "function f(n) = n == 0 ? 0 : 1 + f(n - 1); echo(f(50000));",
+    "module m(n) { if (n > 0) m(n - 1); } m(20000);",
     "module tree(n) { cube(1); if (n > 0) translate([0, 0, 1]) tree(n - 1); } tree(5);",
     "module sq(n) { if (n > 0) for (i = [0:1]) translate([i * 3 ^ (n - 1), 0, 0]) sq(n - 1); "
     "else cube(1); } sq(3);",
@@ -70,6 +72,7 @@ PROGRAMS = [
     'echo([for (i = [0:2], j = [0:1]) [i, j]], [for (c = "abc") c]);',
     "echo([for (a = 0, b = 1; a < 6; a = a + 1, b = b * 2) b]);",
     "echo([for (i = 0, v = 1, w = 0; i < 4; i = i + 1, v = v + i, w = v * 10) [i, v, w]]);",
+    "echo([each undef, 0], [each true], [each [[1], 2]]);",
     'echo([each [1, 2], each "ab", each [0:2], each 5], [for (i = [0:3]) each [i, -i]]);',
     "echo([for (i = [0:5]) let (j = i * i) if (j > 4) j else -j]);",
     "echo([for (i = [0:2]) for (j = [0:i]) [i, j]]);",
@@ -170,3 +173,20 @@ def test_random_programs_evaluate_as_openscad(source):
         model = Path(folder) / "model.scad"
         model.write_text(source)
         assert compare(model, Path(folder)) == []
+
+
+def test_used_files_and_their_dollar_variables_as_openscad(tmp_path):
+    # OpenSCAD 2021.01 puts a used file's own $ assignments in front of the
+    # caller's whenever the file's functions and modules run; and use is not
+    # transitive.
+    (tmp_path / "lib.scad").write_text(
+        '$v = "lib";\nuse <deeper.scad>\nfunction get() = $v;\n'
+        "module show() echo(in_module = $v, via = get(), deep = deep());\n"
+    )
+    (tmp_path / "deeper.scad").write_text('function deep() = "deep";\nmodule hidden() cube();\n')
+    model = tmp_path / "model.scad"
+    model.write_text(
+        'use <lib.scad>\n$v = "main";\nmodule outer() { $v = "outer"; echo(get()); show(); }\n'
+        "outer();\necho(get());\nhidden();\necho(deep());\n"
+    )
+    assert compare(model, tmp_path) == []
