@@ -194,6 +194,7 @@ def main() -> None:
         end_to_end = cli_end_to_end(100_000, Path(tmp)) if long_enough else None
     print(f"bench: {time.perf_counter() - started:.0f} s", file=sys.stderr)
     report = format_report(results, methods, missing, end_to_end, args.families)
+    args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "results.md").write_text(report)
     plot(results, methods, args.families, args.out / "scaling.png")
     print(report)

@@ -9,6 +9,7 @@ import numpy as np
 
 from reeb_scad import methods
 from reeb_scad.errors import InputFileError
+from reeb_scad.gcpause import paused_gc
 from reeb_scad.model import Model, as_boxes
 from reeb_scad.scad import decode_source, evaluate, parse_program
 
@@ -113,7 +114,8 @@ def reeb_graph(
     """
     if not isinstance(model, Model):
         model = Model(as_boxes(model))
-    return methods.run(model, axis, domain, method, raw=raw, progress=progress).graph()
+    with paused_gc():  # the sweep's objects, then the graph's: no collection in between
+        return methods.run(model, axis, domain, method, raw=raw, progress=progress).graph()
 
 
 def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.MultiDiGraph:
@@ -131,4 +133,5 @@ def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.Mul
     >>> [d["kind"] for _, d in graph.nodes(data=True)], graph.graph["warnings"]
     (['min', 'max'], [])
     """
-    return methods.run(mesh, axis, "surface", "mesh", raw=raw).graph()
+    with paused_gc():
+        return methods.run(mesh, axis, "surface", "mesh", raw=raw).graph()

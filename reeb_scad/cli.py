@@ -11,6 +11,7 @@ from functools import cache
 from reeb_scad import api, methods
 from reeb_scad.axes import axis_index
 from reeb_scad.errors import ReebScadError
+from reeb_scad.gcpause import paused_gc
 from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
 from reeb_scad.readwrite import WRITERS, write_outputs
@@ -125,7 +126,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     _check_usage(parser, args)
     try:
-        return _run(args)
+        with paused_gc():  # a run makes millions of acyclic objects; collections only slow it
+            return _run(args)
     except ReebScadError as exc:
         print(exc, file=sys.stderr)
         return 1

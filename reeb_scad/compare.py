@@ -15,6 +15,7 @@ import networkx as nx
 
 from reeb_scad import methods
 from reeb_scad.axes import axis_index
+from reeb_scad.gcpause import paused_gc
 from reeb_scad.graph import KINDS, component_count, equivalent, loop_count
 from reeb_scad.methods import DOMAINS, METHODS, Variant, hole_reason
 from reeb_scad.model import Model
@@ -89,7 +90,8 @@ def _run(model: Model, axis: int, variant: Variant) -> Run:
     if method.limit is not None and len(model) > method.limit:
         return Run(variant.label, variant.domain, None, note=f"skipped: O(n^3), n > {method.limit}")
     start = time.perf_counter()
-    graph = methods.run(model, axis, variant.domain, variant.method, raw=variant.raw).graph()
+    with paused_gc():  # one pause over the run and the graph, as reeb_graph has
+        graph = methods.run(model, axis, variant.domain, variant.method, raw=variant.raw).graph()
     return Run(variant.label, variant.domain, graph, time.perf_counter() - start, variant.note)
 
 
