@@ -16,6 +16,7 @@ class UnionFind:
     1
     >>> sets.union(7, 8)
     7
+    >>> sets.absorb(sets[7], [9, 10])
     >>> sets[3] == sets[1], sets[7] == sets[1]
     (True, False)
     >>> sorted(sorted(s) for s in sets.to_sets())
@@ -48,6 +49,18 @@ class UnionFind:
             if other != root:
                 parent[other] = root
         return root
+
+    def absorb(self, root, keys) -> None:
+        """Join the sets of all ``keys`` into the set whose representative is ``root``.
+
+        The fast form of :meth:`union` for loops that hold a representative
+        (as :meth:`find` returned it) and add many keys to it at once.
+        """
+        find, parent = self.find, self._parent
+        for key in keys:
+            other = find(key)
+            if other != root:
+                parent[other] = root
 
     def __contains__(self, key) -> bool:
         return key in self._parent

@@ -282,22 +282,20 @@ class _Sweep:
         for box in starts:
             starting[box] = 1
         keys = UnionFind()
-        find, union = keys.find, keys.union
+        find, absorb = keys.find, keys.absorb
         witness: dict[int, int] = {}
         for box in ends:
             find(label[box])
             witness.setdefault(label[box], box)
         for box in starts:
-            own = find(-1 - box)
+            touched = []
             for other in nb[ptr[box] : ptr[box + 1]]:
                 if active[other]:
-                    key = label[other]
-                    witness.setdefault(key, other)
+                    touched.append(label[other])
+                    witness.setdefault(label[other], other)
                 elif starting[other]:
-                    key = -1 - other
-                else:
-                    continue
-                union(own, key)
+                    touched.append(-1 - other)
+            absorb(find(-1 - box), touched)
         for first, second, dim in self.weak.at_height.get(k, ()):
             a = find(label[first]) if active[first] else find(-1 - first)
             b = find(label[second]) if active[second] else find(-1 - second)
