@@ -20,7 +20,7 @@ class UnionFind:
     >>> sets[3] == sets[1], sets[7] == sets[1]
     (True, False)
     >>> sorted(sorted(s) for s in sets.to_sets())
-    [[1, 2, 3], [7, 8]]
+    [[1, 2, 3], [7, 8, 9, 10]]
     """
 
     def __init__(self) -> None:
