@@ -201,18 +201,27 @@ class _Sweep:
     def run(self, trace: bool, trace_labels: bool, progress) -> SweepResult:
         events, state, nodes, arcs, weak = self.events, self.state, self.nodes, self.arcs, self.weak
         heights = events.heights
+        # The events' runs read directly: this loop runs once per height.
+        start_order, start_bounds = events.start_order, events.start_bounds
+        end_order, end_bounds = events.end_order, events.end_bounds
+        add, single_height = nodes.add, weak.at_height
         steps: list[Step] = []
         open_slabs: list[tuple[int, int, int, int]] = []
         for k, height in enumerate(heights):
             if progress is not None and k % PROGRESS_EVERY == 0:
                 progress(k, len(heights))
-            if events.changes(k) == 1 and not trace and k not in weak.at_height:
+            first_start, first_end = start_bounds[k], end_bounds[k]
+            starting = start_bounds[k + 1] - first_start
+            if (
+                starting + end_bounds[k + 1] - first_end == 1
+                and not trace
+                and k not in single_height
+            ):
                 # One box begins or ends here: the common case away from ties.
-                starts = events.starts(k)
-                if starts:
-                    _single_start(state, starts[0], height, nodes.add, arcs)
+                if starting:
+                    _single_start(state, start_order[first_start], height, add, arcs)
                 else:
-                    _single_end(state, events.ends(k)[0], height, nodes.add, arcs)
+                    _single_end(state, end_order[first_end], height, add, arcs)
                 if open_slabs or k in weak.slab_start:
                     open_slabs = self._check_slabs(open_slabs, k)
                 continue
