@@ -44,7 +44,8 @@ def measure(name: str, env: dict) -> dict:
     with tempfile.TemporaryDirectory() as folder:
         problems = compare(path, Path(folder))
         theirs = timed(["openscad", "-o", f"{folder}/t.csg", str(path)], env)
-        ours = timed([sys.executable, "-m", "reeb_scad", str(path), "--csg", f"{folder}/o.csg"], env)
+        command = [sys.executable, "-m", "reeb_scad", str(path), "--csg", f"{folder}/o.csg"]
+        ours = timed(command, env)
     row = {"name": name, "same": not problems, "openscad_s": theirs, "reeb_scad_s": ours}
     try:
         model = reeb_scad.load(path)
