@@ -13,20 +13,24 @@ False
 from __future__ import annotations
 
 import gc
-from collections.abc import Iterator
-from contextlib import contextmanager
 
 
-@contextmanager
-def paused_gc() -> Iterator[None]:
-    """Disable the collector inside the block; restore what was there after.
+class paused_gc:  # noqa: N801 - used like the function-style context managers it replaces
+    """Disable the collector inside a ``with`` block; restore what was there after.
 
     Pauses nest: an inner pause leaves the collector as the outer one wants it.
+    A class rather than a ``contextlib`` generator: the collection that the
+    objects made while paused are due comes after the block, not inside the
+    context manager's own exit code.
     """
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
+
+    __slots__ = ("enabled",)
+
+    def __enter__(self) -> None:
+        self.enabled = gc.isenabled()
+        gc.disable()
+
+    def __exit__(self, *exc) -> bool:
+        if self.enabled:
             gc.enable()
+        return False
