@@ -312,7 +312,11 @@ _lock = threading.Lock()
 @cache
 def _parser() -> tuple[Lark, _Builder]:
     builder = _Builder()
-    lark = Lark(grammar_text(), parser="lalr", transformer=builder, maybe_placeholders=True)
+    # cache: Lark keeps the LALR tables in a file in the temp folder (keyed by the
+    # grammar and options), which halves the start-up of every later run.
+    lark = Lark(
+        grammar_text(), parser="lalr", transformer=builder, maybe_placeholders=True, cache=True
+    )
     return lark, builder
 
 
