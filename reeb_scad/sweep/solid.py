@@ -125,11 +125,14 @@ def _contacts_in_order(
         return touching_pairs(ordered)
     rank = np.empty(len(perm), np.int64)
     rank[perm] = np.arange(len(perm))
-    pairs = np.sort(rank[contacts.pairs], axis=1)
+    first, second = rank[contacts.pairs[:, 0]], rank[contacts.pairs[:, 1]]
+    pairs = np.stack([np.minimum(first, second), np.maximum(first, second)], axis=1)
     thin = contacts.dims < 2
     if thin.any():
         order = np.flatnonzero(thin)
-        order = order[np.lexsort((pairs[order, 1], pairs[order, 0]))]
+        # By (first, second): one int64 key sorts faster than a lexsort of two.
+        key = pairs[order, 0] * len(perm) + pairs[order, 1]
+        order = order[np.argsort(key, kind="stable")]
         pairs = np.concatenate([pairs[~thin], pairs[order]])
         dims = np.concatenate([contacts.dims[~thin], contacts.dims[order]])
         return pairs, dims
