@@ -42,16 +42,12 @@ class Range:
     end: object
 
     def __iter__(self):
-        start, step, end = self.start, self.step, self.end
-        if not (is_number(start) and is_number(step) and is_number(end)):
-            return
-        if step == 0 or (end - start) / step < 0:
-            return
-        count = math.floor((end - start) / step) if math.isfinite(float(step)) else 0
-        for k in range(int(count) + 1):
+        start, step = self.start, self.step
+        for k in range(self.size()):
             yield normalized(start + k * step)
 
     def size(self) -> int:
+        """How many numbers the range holds (0 unless its bounds and step are numbers)."""
         start, step, end = self.start, self.step, self.end
         if not (is_number(start) and is_number(step) and is_number(end)) or step == 0:
             return 0
@@ -361,8 +357,3 @@ def index(target, i):
             return None
         return target[int(i)]
     return None
-
-
-def iterate(value):
-    """The items of a vector, a range's numbers or a string's characters."""
-    return iter(value)

@@ -17,7 +17,6 @@ OpenSCAD's arithmetic is exact; matrices are 4x4 tuples of rows.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import dataclass
 
 from reeb_scad.errors import SourcePos
@@ -51,37 +50,8 @@ class Node:
                 return value
         return default
 
-    @property
-    def source(self) -> str:
-        """The statement that made the node, for messages: ``rotate() at m.scad:3:1``."""
-        where = f" at {self.pos}" if self.pos is not None else ""
-        return f"{self.call or self.name}(){where}"
-
-    def walk(self) -> Iterator[Node]:
-        """Every node of the subtree, parents before children (iteratively)."""
-        stack = [self]
-        while stack:
-            node = stack.pop()
-            yield node
-            stack.extend(reversed(node.children))
-
 
 def translation(v) -> Matrix:
     """The matrix of ``translate(v)``, exact."""
     x, y, z = v
     return ((1, 0, 0, x), (0, 1, 0, y), (0, 0, 1, z), (0, 0, 0, 1))
-
-
-def compose(a: Matrix, b: Matrix) -> Matrix:
-    """The matrix product ``a @ b`` of two 4x4 matrices, in exact arithmetic."""
-    columns = tuple(zip(*b))
-    return tuple(
-        tuple(_normal(sum(x * y for x, y in zip(row, column))) for column in columns) for row in a
-    )
-
-
-def _normal(value):
-    denominator = getattr(value, "denominator", None)
-    if denominator == 1 and type(value) is not int:
-        return value.numerator
-    return value

@@ -49,6 +49,14 @@ _EXACT_SIN = {
 _SQRT3_4 = math.sqrt(3) / 2
 
 
+def _turn(x) -> float | None:
+    """``x`` degrees brought into [0, 360) as a double; ``None`` for nan and infinities."""
+    x = math.fmod(v.to_float(x), 360.0)
+    if x != x:
+        return None
+    return x + 360.0 if x < 0 else x
+
+
 def sin_degrees(x):
     """sin of ``x`` degrees as OpenSCAD computes it: exact at multiples of 30 and 45.
 
@@ -59,11 +67,9 @@ def sin_degrees(x):
         exact = _EXACT_SIN.get(x % 360)
         if exact is not None:
             return exact
-    x = math.fmod(v.to_float(x), 360.0)
-    if x != x or math.isinf(x):
+    x = _turn(x)
+    if x is None:
         return math.nan
-    if x < 0:
-        x += 360.0
     oppose = x >= 180.0
     if oppose:
         x -= 180.0
@@ -86,11 +92,9 @@ def cos_degrees(x):
         exact = _EXACT_SIN.get((x + 90) % 360)
         if exact is not None:
             return exact
-    x = math.fmod(v.to_float(x), 360.0)
-    if x != x or math.isinf(x):
+    x = _turn(x)
+    if x is None:
         return math.nan
-    if x < 0:
-        x += 360.0
     oppose = False
     if x >= 180.0:
         x -= 180.0

@@ -67,6 +67,16 @@ def _convexity(value, default: int) -> int:
     return default
 
 
+def _radius(bound: dict, r: str, d: str, default):
+    """A radius as OpenSCAD resolves it: the diameter ``d`` wins over ``r``, which
+    wins over ``default``; arguments that are not numbers are as not given."""
+    if v.is_number(bound.get(d)):
+        return v.divide(bound[d], 2)
+    if v.is_number(bound.get(r)):
+        return bound[r]
+    return default
+
+
 def _bool(value) -> bool:
     return value is True
 
@@ -104,12 +114,7 @@ def cube(interpreter, call, scope):
 def sphere(interpreter, call, scope):
     bound, inner = bind(interpreter, call, scope, ("r", "d"))
     _no_children(interpreter, call)
-    r = 1
-    if v.is_number(bound.get("r")):
-        r = bound["r"]
-    if v.is_number(bound.get("d")):
-        r = v.divide(bound["d"], 2)
-    return _node(call, "sphere", [*_fragments(inner), ("r", r)])
+    return _node(call, "sphere", [*_fragments(inner), ("r", _radius(bound, "r", "d", 1))])
 
 
 def cylinder(interpreter, call, scope):
@@ -117,19 +122,8 @@ def cylinder(interpreter, call, scope):
     bound, inner = bind(interpreter, call, scope, names)
     _no_children(interpreter, call)
     h = _number(bound.get("h"), 1)
-    r1 = r2 = 1
-    if v.is_number(bound.get("r")):
-        r1 = r2 = bound["r"]
-    if v.is_number(bound.get("d")):
-        r1 = r2 = v.divide(bound["d"], 2)
-    if v.is_number(bound.get("r1")):
-        r1 = bound["r1"]
-    if v.is_number(bound.get("d1")):
-        r1 = v.divide(bound["d1"], 2)
-    if v.is_number(bound.get("r2")):
-        r2 = bound["r2"]
-    if v.is_number(bound.get("d2")):
-        r2 = v.divide(bound["d2"], 2)
+    r = _radius(bound, "r", "d", 1)
+    r1, r2 = _radius(bound, "r1", "d1", r), _radius(bound, "r2", "d2", r)
     params = [*_fragments(inner), ("h", h), ("r1", r1), ("r2", r2)]
     return _node(call, "cylinder", params + [("center", _bool(bound.get("center")))])
 
@@ -161,12 +155,7 @@ def square(interpreter, call, scope):
 def circle(interpreter, call, scope):
     bound, inner = bind(interpreter, call, scope, ("r", "d"))
     _no_children(interpreter, call)
-    r = 1
-    if v.is_number(bound.get("r")):
-        r = bound["r"]
-    if v.is_number(bound.get("d")):
-        r = v.divide(bound["d"], 2)
-    return _node(call, "circle", [*_fragments(inner), ("r", r)])
+    return _node(call, "circle", [*_fragments(inner), ("r", _radius(bound, "r", "d", 1))])
 
 
 def polygon(interpreter, call, scope):

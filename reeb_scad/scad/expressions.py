@@ -221,7 +221,7 @@ class Expressions:
                 else tuple(self._generate(element.body, scope))
             )
             if type(value) in (tuple, str, v.Range):
-                yield from v.iterate(value)
+                yield from value
             elif value is not None:  # `each undef` adds nothing
                 yield value
         elif kind is ast.LetElement:

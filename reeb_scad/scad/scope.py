@@ -56,9 +56,6 @@ class Scope:
             scope = scope.parent
         return default
 
-    def defines(self, name: str) -> bool:
-        return self.lookup(name, _MISSING) is not _MISSING
-
     def function(self, name: str):
         """The user function ``name`` (a definition and its scope), or ``None``."""
         return self._find("functions", name)
