@@ -51,9 +51,10 @@ _SQRT3_4 = math.sqrt(3) / 2
 
 def _turn(x) -> float | None:
     """``x`` degrees brought into [0, 360) as a double; ``None`` for nan and infinities."""
-    x = math.fmod(v.to_float(x), 360.0)
-    if x != x:
+    x = v.to_float(x)
+    if not math.isfinite(x):
         return None
+    x = math.fmod(x, 360.0)
     return x + 360.0 if x < 0 else x
 
 

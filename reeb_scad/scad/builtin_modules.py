@@ -303,6 +303,8 @@ def rotate(interpreter, call, scope):
     a, axis = bound.get("a"), bound.get("v")
     if type(a) is tuple:
         angles = [c if v.is_number(c) else 0 for c in (*a, 0, 0, 0)[:3]] if len(a) else [0, 0, 0]
+        if not all(math.isfinite(v.to_float(c)) for c in angles):  # OpenSCAD goes on, with nan
+            interpreter.warn(f"Problem converting rotate(a={v.show(a)}) parameter", call.pos)
         sx, sy, sz = (sin_degrees(c) for c in angles)
         cx, cy, cz = (cos_degrees(c) for c in angles)
         rx = ((1, 0, 0), (0, cx, -sx), (0, sx, cx))
@@ -310,6 +312,9 @@ def rotate(interpreter, call, scope):
         rz = ((cz, -sz, 0), (sz, cz, 0), (0, 0, 1))
         return _transform(call, _linear(_product3(rz, _product3(ry, rx))), children)
     if not v.is_number(a):
+        return _transform(call, IDENTITY, children)
+    if not math.isfinite(v.to_float(a)):
+        interpreter.warn(f"Problem converting rotate(a={v.show(a)}) parameter", call.pos)
         return _transform(call, IDENTITY, children)
     x, y, z = 0, 0, 1
     if type(axis) is tuple and len(axis) in (2, 3) and all(v.is_number(c) for c in axis):

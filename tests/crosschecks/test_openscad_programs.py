@@ -123,6 +123,7 @@ PROGRAMS = [
     "faces = [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]]);",
     "translate([1, 2, 3]) cube(); translate([1, 2]) cube(); translate(5) cube();",
     "rotate([90, 0, 0]) cube(); rotate(90) cube(); rotate(a = 180) cube(); rotate(90, [1, 0, 0]) cube();",
+    "rotate(1/0) cube(); rotate(a=0/0) cube(); rotate(1/0, [1, 0, 0]) cube(); echo(sin(1/0), cos(-1/0));",
     "rotate([30, 45, 60]) cube(); rotate(45, [1, 1, 0]) cube(); rotate(270, [0, 1, 0]) cube();",
     "scale(2) cube(); scale([1, 2, 3]) cube(); scale([2, 3]) cube(); scale(-1) cube();",
     "mirror([1, 0, 0]) cube(); mirror([0, 1]) cube(); mirror([1, 1, 0]) cube(); mirror([1, 2, 2]) cube();",
