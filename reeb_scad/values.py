@@ -52,7 +52,11 @@ class Range:
         if not (is_number(start) and is_number(step) and is_number(end)) or step == 0:
             return 0
         steps = (end - start) / step
-        return int(math.floor(steps)) + 1 if steps >= 0 else 0
+        if steps != steps or steps < 0:
+            return 0
+        if steps == math.inf:  # OpenSCAD counts such a range as 2^32 - 1 numbers
+            return 2**32 - 1
+        return int(math.floor(steps)) + 1
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -221,7 +221,7 @@ class Expressions:
                 else tuple(self._generate(element.body, scope))
             )
             if type(value) in (tuple, str, v.Range):
-                yield from value
+                yield from self.iteration(value, element.pos)  # a range too long warns
             elif value is not None:  # `each undef` adds nothing
                 yield value
         elif kind is ast.LetElement:
