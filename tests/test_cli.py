@@ -80,7 +80,7 @@ def test_several_outputs_at_once(torus, tmp_path):
     [
         (
             "cube();\nsphere(2);\n",
-            ":2:1: error: sphere() is not a box; the sweep reads unions of translated cubes",
+            ":2:1: error: sphere() is not a box; the exact sweep reads cubes under booleans",
         ),
         ("cube(1,);", ":1:8: error: syntax error: unexpected ')'"),
         ("", ": error: the model has no geometry"),

@@ -1,30 +1,63 @@
-"""The boxes of a CSG tree that is a union of translated cubes.
+"""The boxes of a CSG tree of cubes: transforms that keep boxes boxes, and exact booleans.
 
-The sweep reads boxes; a tree gives them when every node on the way to a
-cube unites its children (``group``, ``union``, ``color``, ``render``) or
-translates them (a ``multmatrix`` whose 3x3 part is the identity).  Corners
-are summed exactly along the way and rounded to float64 once, at the end.
+The sweep reads boxes.  A tree gives them when every node on the way to a
+cube is one of:
+
+* a union (``group``, ``union``, ``color``, ``render``);
+* ``difference`` or ``intersection`` (also what ``intersection_for`` makes),
+  regularised as OpenSCAD's: faces that only touch remove or add nothing;
+* a ``multmatrix`` whose 3x3 part is a signed permutation times a positive
+  diagonal (``translate``, ``rotate`` by quarter turns, ``mirror`` along an
+  axis, ``scale`` with no zero factor) and whose last row is ``0, 0, 0, 1``;
+  a zero factor removes the object, with OpenSCAD's warning;
+* ``resize`` (its scale computed from the bounding box of what it holds, as
+  OpenSCAD computes it, ``auto`` included);
+* ``hull`` of boxes whose hull is a box (every corner of their bounding box
+  lies in one of them).
+
+Everything is exact.  Transforms are composed on the way down and applied
+to each cube's corners in rationals.  When a tree has a difference, an
+intersection or a hull, every distinct coordinate is ranked per axis and
+the booleans run on those integer ranks (:mod:`reeb_scad.csg.boolean`),
+which keep every comparison of the rationals; the pieces are mapped back
+and each coordinate is rounded to float64 once, at the end.  Every piece
+keeps the position of the cube it was cut from (a hull's box, of the hull).
+
 Any other node is a positioned :class:`~reeb_scad.errors.UnsupportedError`
 naming the statement that made it.  ``%`` (background) subtrees are not part
 of the model, as in OpenSCAD's export.
+
+>>> from reeb_scad.csg.tree import Node, translation
+>>> def cube(size, at=(0, 0, 0)):
+...     box = Node("cube", (("size", size), ("center", False)))
+...     return Node("multmatrix", (("m", translation(at)),), (box,))
+>>> top = Node("difference", (), (cube((10, 10, 10)), cube((10, 10, 5))))
+>>> tree_boxes(top).array(None)[0].tolist()
+[[[0.0, 0.0, 5.0], [10.0, 10.0, 10.0]]]
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from reeb_scad.csg import boolean
+from reeb_scad.csg.boolean import BoxSet
 from reeb_scad.csg.tree import UNIONS, Node
 from reeb_scad.errors import BadValueError, Diagnostic, SourcePos, UnsupportedError
-from reeb_scad.values import add, divide, is_number, show, subtract
+from reeb_scad.values import add, divide, is_number, multiply, show, subtract, to_float
 
-REACH = "the sweep reads unions of translated cubes for now"
+REACH = "the exact sweep reads cubes under booleans, box hulls and transforms that keep boxes boxes"
+
+#: Nodes whose children are cut, not united: the tree needs exact booleans.
+BOOLEANS = frozenset({"difference", "intersection", "hull"})
 
 
 @dataclass
 class Boxes:
-    """Exact corners of the cubes found, their sources, and what was said about them."""
+    """Exact corners of the boxes found, their sources, and what was said about them."""
 
     corners: list[tuple] = field(default_factory=list)
     sources: list[SourcePos | None] = field(default_factory=list)
@@ -62,52 +95,320 @@ class Boxes:
 
 
 def tree_boxes(root: Node) -> Boxes:
-    """Collect the cubes of a union-of-translated-cubes tree, exactly."""
-    found = Boxes()
-    stack: list[tuple[Node, tuple]] = [(root, (0, 0, 0))]
-    while stack:
-        node, offset = stack.pop()
-        if node.modifier == "%":
-            continue
-        name = node.name
-        if name in UNIONS:
-            stack.extend((child, offset) for child in reversed(node.children))
-        elif name == "multmatrix":
-            shift = _translation_of(node)
-            moved = tuple(add(o, s) for o, s in zip(offset, shift))
-            stack.extend((child, moved) for child in reversed(node.children))
-        elif name == "cube":
-            _cube(node, offset, found)
-        else:
-            raise UnsupportedError(f"{node.call or name}() is not a box; {REACH}", node.pos)
+    """The boxes of a tree of cubes, exactly; see the module's docstring for what it takes."""
+    builder = _Builder()
+    expression = builder.build(root, AFFINE_IDENTITY)
+    found = builder.evaluate(expression)
+    found.warnings[:0] = builder.warnings
     return found
 
 
-def _translation_of(node: Node) -> tuple:
-    m = node.param("m")
-    linear = tuple(tuple(row[:3]) for row in m[:3])
-    if linear != ((1, 0, 0), (0, 1, 0), (0, 0, 1)) or tuple(m[3]) != (0, 0, 0, 1):
-        raise UnsupportedError(
-            f"{node.call or 'multmatrix'}() is not a translation; {REACH}", node.pos
+# -- transforms that keep boxes boxes ------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Affine:
+    """``x'[i] = factor[i] * x[axis[i]] + shift[i]``: a signed, scaled permutation and a shift."""
+
+    axis: tuple[int, int, int]
+    factor: tuple
+    shift: tuple
+
+    def then(self, inner: Affine) -> Affine:
+        """``self`` after ``inner``: the transform of a child under this one."""
+        return Affine(
+            tuple(inner.axis[a] for a in self.axis),
+            tuple(multiply(f, inner.factor[a]) for f, a in zip(self.factor, self.axis)),
+            tuple(
+                add(multiply(f, inner.shift[a]), s)
+                for f, a, s in zip(self.factor, self.axis, self.shift)
+            ),
         )
-    return tuple(row[3] for row in m[:3])
+
+    def box(self, corners: tuple) -> tuple:
+        """The image of a box ``(x0, y0, z0, x1, y1, z1)``, as such a box."""
+        lower, upper = [], []
+        for f, a, s in zip(self.factor, self.axis, self.shift):
+            one, two = add(multiply(f, corners[a]), s), add(multiply(f, corners[a + 3]), s)
+            lower.append(one if f > 0 else two)
+            upper.append(two if f > 0 else one)
+        return (*lower, *upper)
+
+    def cube(self, lower: tuple, size: tuple) -> tuple:
+        """The image of the box at ``lower`` with ``size``: the far corner is the near plus size.
+
+        (So that a translated cube's corners are summed as OpenSCAD sums them.)
+        """
+        near, far = [], []
+        for f, a, s in zip(self.factor, self.axis, self.shift):
+            one = add(multiply(f, lower[a]), s)
+            two = add(one, multiply(f, size[a]))
+            near.append(one if f > 0 else two)
+            far.append(two if f > 0 else one)
+        return (*near, *far)
 
 
-def _cube(node: Node, offset: tuple, found: Boxes) -> None:
-    size = node.param("size")
-    if not all(is_number(s) for s in size):
-        raise BadValueError(f"cube(size = {show(size)}) is not a size", node.pos)
-    if any(s <= 0 for s in size):
-        found.warnings.append(
-            Diagnostic(
-                f"cube(size={show(tuple(size))}) has no volume and adds no geometry", node.pos
+AFFINE_IDENTITY = Affine((0, 1, 2), (1, 1, 1), (0, 0, 0))
+
+
+def affine_of(m) -> Affine | None:
+    """The :class:`Affine` of a 4x4 matrix, or ``None`` when it does not keep boxes boxes.
+
+    A zero factor gives an ``Affine`` with a zero in ``factor`` (a flat image).
+
+    >>> affine_of(((0, -1, 0, 5), (1, 0, 0, 0), (0, 0, 2, 0), (0, 0, 0, 1)))
+    Affine(axis=(1, 0, 2), factor=(-1, 1, 2), shift=(5, 0, 0))
+    >>> affine_of(((1, 1, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1))) is None
+    True
+    """
+    if tuple(m[3]) != (0, 0, 0, 1):
+        return None
+    axis, factor = [], []
+    for row in m[:3]:
+        nonzero = [j for j in range(3) if row[j] != 0]
+        if len(nonzero) > 1:
+            return None
+        axis.append(nonzero[0] if nonzero else -1)
+        factor.append(row[nonzero[0]] if nonzero else 0)
+    if -1 in axis:  # a zero row: which axis it drops does not matter, the image is flat
+        free = [a for a in range(3) if a not in axis]
+        axis = [a if a != -1 else free.pop() for a in axis]
+    if sorted(axis) != [0, 1, 2]:
+        return None  # two rows read one axis: singular, and not a box map
+    return Affine(tuple(axis), tuple(factor), tuple(row[3] for row in m[:3]))
+
+
+# -- the tree as an expression over cubes --------------------------------------------------------
+
+# An expression is ("cube", index), ("union" | "difference" | "intersection", [expressions]),
+# ("hull", expression, source index) or ("empty",): present and without volume.
+# None is OpenSCAD's absent geometry (an empty group), which booleans skip.
+
+
+class _Builder:
+    """Walks a tree once, composing transforms, and collects its cubes as exact boxes."""
+
+    def __init__(self) -> None:
+        self.corners: list[tuple] = []  # each cube's, exact
+        self.of_cube: list[int] = []  # each cube's index in sources
+        self.sources: list[SourcePos | None] = []  # of cubes and hulls
+        self.warnings: list[Diagnostic] = []
+        self.cuts = False  # does the expression need the boolean evaluation?
+
+    def build(self, node: Node, affine: Affine):
+        if node.modifier == "%":
+            return None
+        name = node.name
+        if name in UNIONS:
+            return self._many("union", node, affine)
+        if name in ("difference", "intersection"):
+            self.cuts = True
+            return self._many(name, node, affine)
+        if name == "multmatrix":
+            return self._transform(node, affine)
+        if name == "cube":
+            return self._cube(node, affine)
+        if name == "hull":
+            self.cuts = True
+            inner = self._many("union", node, affine)
+            if inner is None:
+                return None
+            self.sources.append(node.pos)
+            return ("hull", inner, len(self.sources) - 1, node)
+        if name == "resize":
+            return self._resize(node, affine)
+        raise UnsupportedError(f"{node.call or name}() is not a box; {REACH}", node.pos)
+
+    def _many(self, name: str, node: Node, affine: Affine):
+        parts = [self.build(child, affine) for child in node.children]
+        parts = [part for part in parts if part is not None]
+        if not parts:
+            return None
+        if name == "union" and len(parts) == 1:
+            return parts[0]
+        return (name, parts)
+
+    def _transform(self, node: Node, affine: Affine):
+        m = node.param("m")
+        if not all(math.isfinite(to_float(e)) for row in m for e in row):
+            self.warnings.append(
+                Diagnostic(
+                    "Transformation matrix contains Not-a-Number and/or Infinity - "
+                    "removing object.",
+                    node.pos,
+                )
             )
+            return None
+        local = affine_of(m)
+        if local is None:
+            raise UnsupportedError(
+                f"{node.call or 'multmatrix'}() {_not_box_map(node.call)}; {REACH}", node.pos
+            )
+        if any(f == 0 for f in local.factor):
+            if node.children:
+                self.warnings.append(
+                    Diagnostic("Scaling a 3D object with 0 - removing object", node.pos)
+                )
+            return None
+        return self._many("union", node, affine.then(local))
+
+    def _cube(self, node: Node, affine: Affine):
+        size = node.param("size")
+        if not all(is_number(s) for s in size):
+            raise BadValueError(f"cube(size = {show(size)}) is not a size", node.pos)
+        if any(s <= 0 for s in size):
+            self.warnings.append(
+                Diagnostic(
+                    f"cube(size={show(tuple(size))}) has no volume and adds no geometry", node.pos
+                )
+            )
+            return ("empty",)
+        lower = tuple(divide(-s, 2) for s in size) if node.param("center") else (0, 0, 0)
+        return self._add(affine.cube(lower, size), node.pos)
+
+    def _add(self, corners: tuple, source: SourcePos | None):
+        self.corners.append(corners)
+        self.of_cube.append(len(self.sources))
+        self.sources.append(source)
+        return ("cube", len(self.corners) - 1)
+
+    def _resize(self, node: Node, affine: Affine):
+        inner = _Builder()
+        expression = inner._many("union", node, AFFINE_IDENTITY)
+        self.warnings.extend(inner.warnings)
+        if expression is None:
+            return None
+        found = inner.evaluate(expression)
+        self.warnings.extend(found.warnings)
+        if not found.corners:
+            return ("empty",)
+        low = [min(c[a] for c in found.corners) for a in range(3)]
+        high = [max(c[a + 3] for c in found.corners) for a in range(3)]
+        factors = _resize_factors(node.param("newsize"), node.param("auto"), low, high)
+        outer = affine.then(Affine((0, 1, 2), factors, (0, 0, 0)))
+        parts = [self._add(outer.box(c), s) for c, s in zip(found.corners, found.sources)]
+        return ("union", parts)
+
+    # -- evaluation --------------------------------------------------------------------------
+
+    def evaluate(self, expression) -> Boxes:
+        """The boxes of an expression: the cubes themselves when nothing is cut."""
+        found = Boxes()
+        if expression is None or expression == ("empty",):
+            return found
+        if not self.cuts:
+            order = _cubes_in_order(expression)
+            found.corners = [self.corners[i] for i in order]
+            found.sources = [self.sources[self.of_cube[i]] for i in order]
+            return found
+        ranked = _Ranks(self.corners)
+        result = _Evaluation(self, ranked).run(expression)
+        found.corners = ranked.exact(result)
+        found.sources = [self.sources[i] for i in result.source.tolist()]
+        return found
+
+
+def _cubes_in_order(expression) -> list[int]:
+    order, stack = [], [expression]
+    while stack:
+        item = stack.pop()
+        if item[0] == "cube":
+            order.append(item[1])
+        elif item[0] == "union":
+            stack.extend(reversed(item[1]))
+    return order
+
+
+class _Ranks:
+    """Every distinct coordinate of the cubes, ranked per axis (exact comparisons)."""
+
+    def __init__(self, corners: list[tuple]) -> None:
+        self.values = []
+        self.rows = np.empty((len(corners), 6), np.int64)
+        for axis in range(3):
+            column = [c[axis] for c in corners] + [c[axis + 3] for c in corners]
+            values = sorted(set(column))
+            rank = {value: index for index, value in enumerate(values)}
+            n = len(corners)
+            self.rows[:, axis] = [rank[value] for value in column[:n]]
+            self.rows[:, axis + 3] = [rank[value] for value in column[n:]]
+            self.values.append(values)
+
+    def exact(self, boxes: BoxSet) -> list[tuple]:
+        x, y, z = self.values
+        return [
+            (x[a], y[b], z[c], x[d], y[e], z[f])
+            for a, b, c, d, e, f in np.concatenate([boxes.lo, boxes.hi], axis=1).tolist()
+        ]
+
+
+class _Evaluation:
+    """An expression's boxes on the rank grid."""
+
+    def __init__(self, builder: _Builder, ranks: _Ranks) -> None:
+        self.rows = ranks.rows
+        self.of_cube = np.asarray(builder.of_cube, np.int64)
+
+    def run(self, expression) -> BoxSet:
+        kind = expression[0]
+        if kind == "cube":
+            return BoxSet.of(self.rows[expression[1]], self.of_cube[[expression[1]]])
+        if kind == "empty":
+            return BoxSet.empty()
+        if kind == "hull":
+            return self._hull(expression)
+        parts = expression[1]
+        if kind == "union":
+            cubes = [p[1] for p in parts if p[0] == "cube"]
+            if len(cubes) == len(parts):  # the common case, at once
+                return BoxSet.of(self.rows[cubes], self.of_cube[cubes])
+            return boolean.union([self.run(p) for p in parts])
+        first = self.run(parts[0])
+        if kind == "difference":
+            rest = boolean.union([self.run(p) for p in parts[1:]])
+            return boolean.difference(first, rest)
+        for part in parts[1:]:
+            if not len(first):
+                break
+            first = boolean.intersection(first, self.run(part))
+        return first
+
+    def _hull(self, expression) -> BoxSet:
+        _, inner, source, node = expression
+        boxes = self.run(inner)
+        if not len(boxes):
+            return boxes
+        low, high = boxes.lo.min(axis=0), boxes.hi.max(axis=0)
+        corners = np.array(
+            [[(high if (k >> a) & 1 else low)[a] for a in range(3)] for k in range(8)]
         )
-        return
-    if node.param("center"):
-        lower = tuple(subtract(o, divide(s, 2)) for o, s in zip(offset, size))
-    else:
-        lower = offset
-    upper = tuple(add(lo, s) for lo, s in zip(lower, size))
-    found.corners.append(tuple(lower) + upper)
-    found.sources.append(node.pos)
+        inside = (
+            (boxes.lo[None] <= corners[:, None]) & (boxes.hi[None] >= corners[:, None])
+        ).all(axis=2)
+        if not inside.any(axis=1).all():
+            raise UnsupportedError(
+                f"{node.call or 'hull'}() of these boxes is not a box (a corner of their "
+                f"bounding box lies in none of them); {REACH}",
+                node.pos,
+            )
+        return BoxSet(low[None], high[None], np.array([source]))
+
+
+def _not_box_map(call: str) -> str:
+    if call == "rotate":
+        return "is not made of quarter turns about the axes"
+    if call == "mirror":
+        return "mirrors in a plane that is not perpendicular to an axis"
+    return "does not map boxes to boxes (it is not a signed permutation times a scale)"
+
+
+def _resize_factors(newsize, auto, low, high) -> tuple:
+    """OpenSCAD's scale for ``resize``: new size over old, ``auto`` axes by the largest."""
+    size = [subtract(h, lo) for lo, h in zip(low, high)]
+    largest = max(range(3), key=lambda a: (newsize[a], -a))
+    factors = [
+        divide(newsize[a], size[a]) if newsize[a] > 0 and size[a] != 0 else 1 for a in range(3)
+    ]
+    return tuple(
+        factors[a] if not auto[a] or newsize[a] > 0 else factors[largest] for a in range(3)
+    )

@@ -62,7 +62,7 @@ def evaluate_tree(
 def evaluate(program: ast.Program, defines: Iterable[str] = (), **options) -> Model:
     """Evaluate a program to the :class:`~reeb_scad.model.Model` of its boxes."""
     evaluation = evaluate_tree(program, defines, **options)
-    found = tree_boxes(evaluation.tree)
+    found = _deep(lambda: tree_boxes(evaluation.tree), program.file)
     boxes, sources = found.array(program.file)
     warnings = evaluation.warnings + tuple(found.warnings)
     return Model(

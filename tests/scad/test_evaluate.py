@@ -74,12 +74,14 @@ def test_sources_follow_boxes():
 @pytest.mark.parametrize(
     "source, message",
     [
-        ("sphere(1);", "m.scad:1:1: error: sphere() is not a box; the sweep reads unions"),
+        ("sphere(1);", "m.scad:1:1: error: sphere() is not a box; the exact sweep reads cubes"),
         (
             "cube();\n\n\nrotate([0,0,45]) cube();",
-            "m.scad:4:1: error: rotate() is not a translation; the sweep reads unions",
+            "m.scad:4:1: error: rotate() is not made of quarter turns about the axes;",
         ),
-        ("difference() { cube(); }", "m.scad:1:1: error: difference() is not a box"),
+        ("mirror([1,2,0]) cube();", "m.scad:1:1: error: mirror() mirrors in a plane that is not"),
+        ("multmatrix([[1,1,0,0]]) cube();", "m.scad:1:1: error: multmatrix() does not map boxes"),
+        ("hull() { cube(); translate([1,1,0]) cube(); }", "m.scad:1:1: error: hull() of these"),
         ("translate([1,0,0]) { cube(); sphere(); }", "m.scad:1:30: error: sphere() is not a box"),
         (
             "module m() sphere();\nfor (i = [0:1]) m();",
