@@ -127,3 +127,127 @@ def framed_boxes(draw, max_frames: int = 4, max_cubes: int = 8, across: int = 1)
         z = draw(st.integers(0, 7))
         boxes.append(((x, y, z), (x + draw(st.integers(1, 2)), y + draw(st.integers(1, 2)), z + 1)))
     return np.array(boxes, float)
+
+
+# -- CSG programs of cubes ---------------------------------------------------------------------
+
+#: Transforms that keep boxes boxes, as a program writes them.
+QUARTER_TURNS = (
+    "rotate([90, 0, 0])",
+    "rotate([0, 90, 0])",
+    "rotate([0, 0, -90])",
+    "rotate([180, 0, 90])",
+    "rotate(90, [1, 0, 0])",
+    "rotate(a = 180)",
+    "rotate(270, v = [0, 1, 0])",
+    "mirror([1, 0, 0])",
+    "mirror([0, 1, 0])",
+    "mirror([0, 0, 1])",
+    "mirror([1, 1, 0])",
+    "scale([2, 1, 1])",
+    "scale([1, -1, 0.5])",
+    "scale(-1)",
+    "multmatrix([[0, 0, 1, 1], [1, 0, 0, 0], [0, -2, 0, 0.5]])",
+)
+
+
+@st.composite
+def csg_programs(draw, max_cubes: int = 6, extent: int = 4, transforms: bool = True):
+    """A random OpenSCAD program: unions, differences and intersections of cubes.
+
+    Corners are halves on a small grid (so faces coincide, boxes stack and
+    heights tie often); subtrees are turned, mirrored and scaled by maps that
+    keep boxes boxes, and moved by halves.  Every value is exact in float64.
+    """
+    budget = [draw(st.integers(1, max_cubes))]
+    pool: list[set] = [set(), set(), set()]  # corners used, per axis: faces meet often
+
+    def coordinate() -> str:
+        return _dec(Fraction(draw(st.integers(-extent, 2 * extent)), 2))
+
+    def span(axis: int, big: bool) -> tuple[Fraction, Fraction]:
+        used = sorted(pool[axis])
+        if big:
+            lo, hi = (
+                Fraction(draw(st.integers(-1, 1))),
+                Fraction(draw(st.integers(extent - 1, extent + 1))),
+            )
+        elif len(used) > 1 and draw(st.integers(0, 2)):
+            lo = draw(st.sampled_from(used[:-1]))
+            higher = [u for u in used if u > lo]
+            hi = (
+                draw(st.sampled_from(higher))
+                if draw(st.booleans())
+                else lo + Fraction(draw(st.integers(1, 2 * extent)), 2)
+            )
+        else:
+            lo = Fraction(draw(st.integers(-1, 2 * extent)), 2)
+            hi = lo + Fraction(draw(st.integers(1, 2 * extent)), 2)
+        pool[axis].update((lo, hi))
+        return lo, hi
+
+    def cube(big: bool = False) -> str:
+        budget[0] -= 1
+        lo, hi = zip(*(span(axis, big) for axis in range(3)))
+        size = [b - a for a, b in zip(lo, hi)]
+        if draw(st.integers(0, 3)) == 0:  # centred
+            centre = [(a + b) / 2 for a, b in zip(lo, hi)]
+            call = f"cube([{', '.join(map(_dec, size))}], center = true)"
+            return f"translate([{', '.join(map(_dec, centre))}]) {call};"
+        return f"translate([{', '.join(map(_dec, lo))}]) cube([{', '.join(map(_dec, size))}]);"
+
+    def pierced() -> str:
+        """A plate with holes that go exactly through, or beyond, or stop inside it."""
+        budget[0] -= 1
+        thin = draw(st.integers(0, 2))
+        lo = [Fraction(draw(st.integers(-1, 1)), 2) for _ in range(3)]
+        hi = [a + Fraction(draw(st.integers(4, 2 * extent)), 2) for a in lo]
+        hi[thin] = lo[thin] + Fraction(draw(st.integers(1, 2)), 2)
+        holes = []
+        for _ in range(draw(st.integers(1, 3))):
+            budget[0] -= 1
+            a = [draw(st.sampled_from([x + Fraction(1, 2), x + 1])) for x in lo]
+            b = [
+                draw(st.sampled_from([y - Fraction(1, 2), y - 1, x + Fraction(3, 2)]))
+                for x, y in zip(lo, hi)
+            ]
+            a[thin], b[thin] = draw(
+                st.sampled_from(
+                    [
+                        (lo[thin], hi[thin]),
+                        (lo[thin] - 1, hi[thin] + 1),
+                        (lo[thin], hi[thin] - Fraction(1, 4)),
+                    ]
+                )
+            )
+            if all(x < y for x, y in zip(a, b)):
+                size = [y - x for x, y in zip(a, b)]
+                holes.append(
+                    f"translate([{', '.join(map(_dec, a))}]) cube([{', '.join(map(_dec, size))}]);"
+                )
+        size = ", ".join(_dec(y - x) for x, y in zip(lo, hi))
+        plate = f"translate([{', '.join(map(_dec, lo))}]) cube([{size}]);"
+        return f"difference() {{ {plate} {' '.join(holes)} }}"
+
+    def tree(depth: int) -> str:
+        if budget[0] <= 1 or depth > 3 or draw(st.integers(0, 2)) == 0:
+            text = cube()
+        elif draw(st.integers(0, 3)) == 0:
+            text = pierced()
+        else:
+            operation = draw(st.sampled_from(["union", "difference", "difference", "intersection"]))
+            parts = [cube(big=True)] if operation == "difference" and draw(st.booleans()) else []
+            for _ in range(draw(st.integers(2, 3)) - len(parts)):
+                if budget[0] <= 0:
+                    break
+                parts.append(tree(depth + 1))
+            text = f"{operation}() {{ {' '.join(parts)} }}"
+        if transforms and draw(st.integers(0, 3)) == 0:
+            turn = draw(st.sampled_from(QUARTER_TURNS))
+            text = f"translate([{coordinate()}, {coordinate()}, 0]) {turn} {text}"
+        return text
+
+    statements = []
+    while budget[0] > 0:
+        statements.append(tree(0))
+    return "\n".join(statements) + "\n"

@@ -382,9 +382,9 @@ class _Evaluation:
         corners = np.array(
             [[(high if (k >> a) & 1 else low)[a] for a in range(3)] for k in range(8)]
         )
-        inside = (
-            (boxes.lo[None] <= corners[:, None]) & (boxes.hi[None] >= corners[:, None])
-        ).all(axis=2)
+        inside = ((boxes.lo[None] <= corners[:, None]) & (boxes.hi[None] >= corners[:, None])).all(
+            axis=2
+        )
         if not inside.any(axis=1).all():
             raise UnsupportedError(
                 f"{node.call or 'hull'}() of these boxes is not a box (a corner of their "
