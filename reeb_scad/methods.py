@@ -216,9 +216,9 @@ def _mesh(subject, axis: int, domain: str, options: Options) -> MethodResult:
     from reeb_scad.mesh.ascending import ascending_paths
 
     if isinstance(subject, Model):
-        from reeb_scad.mesh.meshing import mesh_boxes
+        from reeb_scad.mesh.meshing import mesh_model
 
-        subject = mesh_boxes(subject.boxes).mesh
+        subject = mesh_model(subject).mesh
     raw, _ = ascending_paths(subject, subject.vertices[:, axis])
     if options.raw:
         return MethodResult(raw, axis, domain, "mesh-raw", keep_regular=True)

@@ -9,7 +9,7 @@ cube is one of:
 * a ``multmatrix`` whose 3x3 part is a signed permutation times a positive
   diagonal (``translate``, ``rotate`` by quarter turns, ``mirror`` along an
   axis, ``scale`` with no zero factor) and whose last row is ``0, 0, 0, 1``;
-  a zero factor removes the object, with OpenSCAD's warning;
+  a zero factor flattens the object to nothing, with a warning;
 * ``resize`` (its scale computed from the bounding box of what it holds, as
   OpenSCAD computes it, ``auto`` included);
 * ``hull`` of boxes whose hull is a box (every corner of their bounding box
@@ -247,7 +247,11 @@ class _Builder:
         if any(f == 0 for f in local.factor):
             if node.children:
                 self.warnings.append(
-                    Diagnostic("Scaling a 3D object with 0 - removing object", node.pos)
+                    Diagnostic(
+                        f"{node.call or 'multmatrix'}() flattens what it holds to no volume; "
+                        "it adds no geometry",
+                        node.pos,
+                    )
                 )
             return None
         return self._many("union", node, affine.then(local))
