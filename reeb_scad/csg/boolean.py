@@ -41,6 +41,9 @@ from reeb_scad.contacts import touching_pairs
 
 __all__ = ["BoxSet", "difference", "intersection", "union"]
 
+# Up to this many pairs, test them all; beyond, find them on the contact grid.
+_DIRECT = 4096
+
 
 @dataclass(frozen=True)
 class BoxSet:
@@ -93,6 +96,13 @@ def overlapping(a: BoxSet, b: BoxSet) -> tuple[np.ndarray, np.ndarray]:
         empty = np.empty(0, np.int64)
         return empty, empty
     n = len(a)
+    if n * len(b) <= _DIRECT:  # small: test every pair at once
+        meet = (
+            (np.minimum(a.hi[:, None], b.hi[None]) > np.maximum(a.lo[:, None], b.lo[None]))
+            .all(axis=2)
+            .nonzero()
+        )
+        return meet[0], meet[1]
     both = np.empty((n + len(b), 2, 3), np.float64)  # ranks are exact in float64
     both[:n, 0], both[:n, 1] = a.lo, a.hi
     both[n:, 0], both[n:, 1] = b.lo, b.hi

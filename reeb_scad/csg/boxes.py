@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 import numpy as np
 
@@ -47,7 +48,8 @@ from reeb_scad.csg import boolean
 from reeb_scad.csg.boolean import BoxSet
 from reeb_scad.csg.tree import UNIONS, Node
 from reeb_scad.errors import BadValueError, Diagnostic, SourcePos, UnsupportedError
-from reeb_scad.values import add, divide, is_number, multiply, show, subtract, to_float
+from reeb_scad.gcpause import paused_gc
+from reeb_scad.values import divide, is_number, normalized, show, subtract, to_float
 
 REACH = "the exact sweep reads cubes under booleans, box hulls and transforms that keep boxes boxes"
 
@@ -62,12 +64,16 @@ class Boxes:
     corners: list[tuple] = field(default_factory=list)
     sources: list[SourcePos | None] = field(default_factory=list)
     warnings: list[Diagnostic] = field(default_factory=list)
+    rounded: np.ndarray | None = None  # the corners as float64 (n, 6), where already rounded
 
     def array(self, file: str | None) -> tuple[np.ndarray, tuple]:
         """The boxes as float64, each corner rounded once; thin boxes dropped with a warning."""
-        boxes = np.empty((len(self.corners), 2, 3), dtype=np.float64)
+        count = len(self.corners) if self.rounded is None else len(self.rounded)
+        boxes = np.empty((count, 2, 3), dtype=np.float64)
         flat = boxes.reshape(-1, 6)
-        for row, corners in enumerate(self.corners):
+        if self.rounded is not None:
+            flat[:] = self.rounded
+        for row, corners in enumerate(self.corners if self.rounded is None else ()):
             try:
                 flat[row] = [float(c) for c in corners]  # the one rounding
             except OverflowError:
@@ -96,9 +102,10 @@ class Boxes:
 
 def tree_boxes(root: Node) -> Boxes:
     """The boxes of a tree of cubes, exactly; see the module's docstring for what it takes."""
-    builder = _Builder()
-    expression = builder.build(root, AFFINE_IDENTITY)
-    found = builder.evaluate(expression)
+    with paused_gc():  # many small objects, no cycles
+        builder = _Builder()
+        expression = builder.build(root, AFFINE_IDENTITY)
+        found = builder.evaluate(expression)
     found.warnings[:0] = builder.warnings
     return found
 
@@ -118,9 +125,9 @@ class Affine:
         """``self`` after ``inner``: the transform of a child under this one."""
         return Affine(
             tuple(inner.axis[a] for a in self.axis),
-            tuple(multiply(f, inner.factor[a]) for f, a in zip(self.factor, self.axis)),
+            tuple(_times(f, inner.factor[a]) for f, a in zip(self.factor, self.axis)),
             tuple(
-                add(multiply(f, inner.shift[a]), s)
+                _plus(_times(f, inner.shift[a]), s)
                 for f, a, s in zip(self.factor, self.axis, self.shift)
             ),
         )
@@ -129,7 +136,7 @@ class Affine:
         """The image of a box ``(x0, y0, z0, x1, y1, z1)``, as such a box."""
         lower, upper = [], []
         for f, a, s in zip(self.factor, self.axis, self.shift):
-            one, two = add(multiply(f, corners[a]), s), add(multiply(f, corners[a + 3]), s)
+            one, two = _plus(_times(f, corners[a]), s), _plus(_times(f, corners[a + 3]), s)
             lower.append(one if f > 0 else two)
             upper.append(two if f > 0 else one)
         return (*lower, *upper)
@@ -141,11 +148,28 @@ class Affine:
         """
         near, far = [], []
         for f, a, s in zip(self.factor, self.axis, self.shift):
-            one = add(multiply(f, lower[a]), s)
-            two = add(one, multiply(f, size[a]))
+            one = _plus(_times(f, lower[a]), s)
+            two = _plus(one, _times(f, size[a]))
             near.append(one if f > 0 else two)
             far.append(two if f > 0 else one)
         return (*near, *far)
+
+
+def _finite(*numbers) -> bool:
+    return all(type(x) is not float or math.isfinite(x) for x in numbers)
+
+
+def _times(f, x):
+    """``f * x`` for numbers, exact where both are; a factor of 1 costs nothing."""
+    if f == 1 and type(f) is int:
+        return x
+    return normalized(f * x)
+
+
+def _plus(a, b):
+    if type(b) is int and b == 0:
+        return a
+    return normalized(a + b)
 
 
 AFFINE_IDENTITY = Affine((0, 1, 2), (1, 1, 1), (0, 0, 0))
@@ -230,7 +254,19 @@ class _Builder:
 
     def _transform(self, node: Node, affine: Affine):
         m = node.param("m")
-        if not all(math.isfinite(to_float(e)) for row in m for e in row):
+        if (
+            m[0][:3] == (1, 0, 0)
+            and m[1][:3] == (0, 1, 0)
+            and m[2][:3] == (0, 0, 1)
+            and m[3] == (0, 0, 0, 1)
+            and _finite(m[0][3], m[1][3], m[2][3])
+        ):  # a translation, the common case
+            shift = tuple(
+                    _plus(_times(f, m[a][3]), s)
+                    for f, a, s in zip(affine.factor, affine.axis, affine.shift)
+                )
+            return self._many("union", node, Affine(affine.axis, affine.factor, shift))
+        if not all(_finite(*row) for row in m):
             self.warnings.append(
                 Diagnostic(
                     "Transformation matrix contains Not-a-Number and/or Infinity - "
@@ -282,7 +318,7 @@ class _Builder:
         self.warnings.extend(inner.warnings)
         if expression is None:
             return None
-        found = inner.evaluate(expression)
+        found = inner.evaluate(expression, exact=True)
         self.warnings.extend(found.warnings)
         if not found.corners:
             return ("empty",)
@@ -295,8 +331,12 @@ class _Builder:
 
     # -- evaluation --------------------------------------------------------------------------
 
-    def evaluate(self, expression) -> Boxes:
-        """The boxes of an expression: the cubes themselves when nothing is cut."""
+    def evaluate(self, expression, exact: bool = False) -> Boxes:
+        """The boxes of an expression: the cubes themselves when nothing is cut.
+
+        Cut pieces come rounded (``rounded``), and with their exact corners
+        (``corners``) only when ``exact`` asks for them.
+        """
         found = Boxes()
         if expression is None or expression == ("empty",):
             return found
@@ -307,7 +347,8 @@ class _Builder:
             return found
         ranked = _Ranks(self.corners)
         result = _Evaluation(self, ranked).run(expression)
-        found.corners = ranked.exact(result)
+        found.corners = ranked.exact(result) if exact else []
+        found.rounded = ranked.rounded(result)
         found.sources = [self.sources[i] for i in result.source.tolist()]
         return found
 
@@ -323,20 +364,60 @@ def _cubes_in_order(expression) -> list[int]:
     return order
 
 
+def _as_integers(column: list) -> tuple[np.ndarray, int] | None:
+    """``(numerators, denominator)`` of exact numbers over one common denominator, as int64.
+
+    None when a value is a float or the numerators do not fit in 62 bits.
+    """
+    denominators = set()
+    for value in column:
+        kind = type(value)
+        if kind is Fraction:
+            denominators.add(value.denominator)
+        elif kind is not int:
+            return None
+    common = math.lcm(*denominators) if denominators else 1
+    if common > 2**40:
+        return None
+    numerators = [
+        value * common if type(value) is int else value.numerator * (common // value.denominator)
+        for value in column
+    ]
+    if min(numerators) <= -(2**62) or max(numerators) >= 2**62:
+        return None
+    return np.array(numerators, np.int64), common
+
+
 class _Ranks:
     """Every distinct coordinate of the cubes, ranked per axis (exact comparisons)."""
 
     def __init__(self, corners: list[tuple]) -> None:
         self.values = []
         self.rows = np.empty((len(corners), 6), np.int64)
+        n = len(corners)
         for axis in range(3):
             column = [c[axis] for c in corners] + [c[axis + 3] for c in corners]
-            values = sorted(set(column))
-            rank = {value: index for index, value in enumerate(values)}
-            n = len(corners)
-            self.rows[:, axis] = [rank[value] for value in column[:n]]
-            self.rows[:, axis + 3] = [rank[value] for value in column[n:]]
+            scaled = _as_integers(column)
+            if scaled is not None:  # integers, or rationals over a common denominator
+                numerators, denominator = scaled
+                values, rank = np.unique(numerators, return_inverse=True)
+                values = [normalized(Fraction(int(v), denominator)) for v in values.tolist()]
+            else:  # floats among them, or huge: compared exactly by Python
+                values = sorted(set(column))
+                index = {value: k for k, value in enumerate(values)}
+                rank = [index[value] for value in column]
+            self.rows[:, axis] = rank[:n]
+            self.rows[:, axis + 3] = rank[n:]
             self.values.append(values)
+
+    def rounded(self, boxes: BoxSet) -> np.ndarray:
+        """The boxes' corners as float64 (k, 6): each distinct coordinate rounded once."""
+        tables = [np.array([to_float(v) for v in values], np.float64) for values in self.values]
+        out = np.empty((len(boxes), 6), np.float64)
+        for axis, table in enumerate(tables):
+            out[:, axis] = table[boxes.lo[:, axis]]
+            out[:, axis + 3] = table[boxes.hi[:, axis]]
+        return out
 
     def exact(self, boxes: BoxSet) -> list[tuple]:
         x, y, z = self.values
@@ -363,19 +444,30 @@ class _Evaluation:
             return self._hull(expression)
         parts = expression[1]
         if kind == "union":
-            cubes = [p[1] for p in parts if p[0] == "cube"]
-            if len(cubes) == len(parts):  # the common case, at once
-                return BoxSet.of(self.rows[cubes], self.of_cube[cubes])
-            return boolean.union([self.run(p) for p in parts])
+            return self.united(parts)
         first = self.run(parts[0])
         if kind == "difference":
-            rest = boolean.union([self.run(p) for p in parts[1:]])
-            return boolean.difference(first, rest)
+            return boolean.difference(first, self.united(parts[1:]))
         for part in parts[1:]:
             if not len(first):
                 break
             first = boolean.intersection(first, self.run(part))
         return first
+
+    def united(self, parts: list) -> BoxSet:
+        """The union of expressions, each run of plain cubes taken at once."""
+        sets, cubes = [], []
+        for part in parts:
+            if part[0] == "cube":
+                cubes.append(part[1])
+                continue
+            if cubes:
+                sets.append(BoxSet.of(self.rows[cubes], self.of_cube[cubes]))
+                cubes = []
+            sets.append(self.run(part))
+        if cubes:
+            sets.append(BoxSet.of(self.rows[cubes], self.of_cube[cubes]))
+        return boolean.union(sets)
 
     def _hull(self, expression) -> BoxSet:
         _, inner, source, node = expression

@@ -6,7 +6,8 @@ those of OpenSCAD's mesh; the mesh method's graph on OpenSCAD's mesh equals
 the exact surface sweep's on every axis; and the mesh method on our tree
 (manifold3d's own booleans) equals it too.  Programs whose result has edge
 or corner contacts are compared by volume and bounds only: OpenSCAD's mesh
-is not a manifold there.
+is not a manifold there; so are those where OpenSCAD keeps a face that two
+solids only share (its booleans are not regularised): by volume alone.
 """
 
 import numpy as np
@@ -87,19 +88,42 @@ def _genera(mesh) -> list[int]:
     return sorted(int(g) for g in (2 - chi) // 2)
 
 
+def _off_volume(path) -> float:
+    """The signed volume enclosed by an OFF file's faces (fans of its polygons)."""
+    words = path.read_text().split()
+    nv, nf = int(words[1]), int(words[2])
+    vertices = np.array(words[4 : 4 + 3 * nv], float).reshape(-1, 3)
+    at, total = 4 + 3 * nv, 0.0
+    for _ in range(nf):
+        k = int(words[at])
+        face = vertices[[int(w) for w in words[at + 1 : at + 1 + k]]]
+        for i in range(1, k - 1):
+            total += np.linalg.det(np.array([face[0], face[i], face[i + 1]])) / 6
+        at += 1 + k
+    return total
+
+
 def _check(source: str, workdir) -> None:
     done, out = export(source, workdir, ".off")
-    assert done.returncode == 0, done.stderr
+    # OpenSCAD's booleans are not regularised: where solids only touch, it keeps the
+    # face or edge they share (and warns that the result is not a manifold).
+    skins = "may not be a valid 2-manifold" in done.stderr
     try:
         model = reeb_scad.parse(source)
     except BadValueError as error:
         assert "no geometry" in str(error)
-        assert "top level object is empty" in done.stderr.lower(), done.stderr
+        if done.returncode != 0:
+            assert "top level object is empty" in done.stderr.lower(), done.stderr
+        else:
+            assert skins and _off_volume(out) == pytest.approx(0, abs=1e-9)
         return
+    assert done.returncode == 0, done.stderr
     boxes = model.boxes
     theirs = trimesh.load(str(out), force="mesh", process=True)
     ours = mesh_boxes(boxes)
     assert abs(theirs.volume) == pytest.approx(ours.volume, rel=1e-5)
+    if skins:
+        return
     lo, hi = boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)
     assert np.allclose(theirs.bounds, [lo, hi], atol=1e-4 * (1 + np.abs(hi - lo).max()))
     if not no_thin_contacts(boxes):
