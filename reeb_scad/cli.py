@@ -43,14 +43,14 @@ examples:
 
 The model is an OpenSCAD 2021.01 program, evaluated as OpenSCAD does (modules,
 functions, loops, include and use through OPENSCADPATH, echo on standard
-error); the sweep reads the boxes of its CSG tree: cubes under translations,
-in unions.  Boxes are connected through a shared face or volume, never
-through an edge or corner alone.  The solid graph follows the cross-sections;
-the surface graph follows their boundary curves, which is what mesh methods
-compute (the two differ where a cross-section has a hole).  A sweep running
-longer than two seconds reports its progress on standard error.  Exit status:
-0 done, 1 bad input or output (or, with --compare, methods that disagree for
-no known reason), 2 bad usage.
+error); the sweep reads the boxes of its CSG tree: cubes under unions,
+differences, intersections and quarter turns, exactly.  Boxes are connected
+through a shared face or volume, never through an edge or corner alone.  The
+solid graph follows the cross-sections; the surface graph follows their
+boundary curves, which is what mesh methods compute (the two differ where a
+cross-section has a hole).  A sweep running longer than two seconds reports
+its progress on standard error.  Exit status: 0 done, 1 bad input or output
+(or, with --compare, methods that disagree for no known reason), 2 bad usage.
 """
 
 MAX_WARNINGS = 20
@@ -78,27 +78,44 @@ class _Progress:
             )
 
 
+class _Once(argparse.Action):
+    """An option that may be given once: a second ``--json`` is an error, not the last wins."""
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        if option_string in getattr(namespace, "_given", set()):
+            parser.error(f"{option_string} is given twice")
+        namespace._given = getattr(namespace, "_given", set()) | {option_string}
+        setattr(namespace, self.dest, values)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="reeb-scad",
         description="Exact Reeb graph of an OpenSCAD model, computed from the CSG.",
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
+        allow_abbrev=False,  # --ax is no option: a typo should not pass for one
     )
     parser.add_argument(
         "model", help="the .scad file, a mesh file (.off .stl .obj .ply), or - for standard input"
     )
     parser.add_argument(
-        "--axis", choices=("x", "y", "z"), default="z", help="height axis (default: z)"
+        "--axis",
+        choices=("x", "y", "z"),
+        default="z",
+        action=_Once,
+        help="height axis (default: z)",
     )
     parser.add_argument(
         "--method",
         choices=tuple(METHODS),
+        action=_Once,
         help="; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()),
     )
     parser.add_argument(
         "--domain",
         choices=DOMAINS,
+        action=_Once,
         help="solid: level sets are cross-sections of the solid (default for sweep and "
         "naive); surface: level sets are their boundary curves, as mesh methods compute "
         "(sweep and mesh)",
@@ -126,10 +143,11 @@ def build_parser() -> argparse.ArgumentParser:
     out.add_argument(
         "--csg",
         metavar="FILE",
+        action=_Once,
         help="the evaluated CSG tree in OpenSCAD's .csg format (alone: no Reeb graph is computed)",
     )
     for writer in WRITERS.values():
-        out.add_argument(f"--{writer.name}", metavar="FILE", help=writer.help)
+        out.add_argument(f"--{writer.name}", metavar="FILE", action=_Once, help=writer.help)
     parser.add_argument(
         "--trace",
         action="store_true",
@@ -179,10 +197,10 @@ def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> N
     if args.raw and not method.allows("raw", args.domain):
         takers = [m.name for m in METHODS.values() if "raw" in m.options]
         parser.error(f"--raw applies to --method {takers[0]} only")
-    outputs = any(getattr(args, name) for name in WRITERS)
-    if mesh_input and (args.csg or args.defines):
+    outputs = any(getattr(args, name) is not None for name in WRITERS)
+    if mesh_input and (args.csg is not None or args.defines):
         parser.error(f"{args.model} is a mesh: --csg and -D apply to OpenSCAD programs")
-    if args.compare and (outputs or args.csg or mesh_input or args.raw or args.trace):
+    if args.compare and (outputs or args.csg is not None or mesh_input or args.raw or args.trace):
         parser.error("--compare prints a table: it takes a .scad model and no outputs")
     if args.trace and not method.allows("trace", args.domain):
         parser.error("--trace follows the solid sweep (--method sweep)")
@@ -200,11 +218,13 @@ def _run(args: argparse.Namespace) -> int:
         return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
     text, name = _source(args.model)
     options = {"defines": args.defines, "on_echo": _echo}
-    if args.csg and not any(getattr(args, name) for name in WRITERS):
+    if args.csg is not None and not any(getattr(args, name) is not None for name in WRITERS):
         evaluation = api.parse_tree(text, name, **options)
         if not _report(evaluation.warnings, args.strict):
             return 1
-        write_outputs([(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer)
+        write_outputs(
+            [(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer, inputs=(name,)
+        )
         return 0
     model = api.parse(text, name, **options)
     if not _report(model.warnings, args.strict):
@@ -232,7 +252,7 @@ def _run(args: argparse.Namespace) -> int:
         from reeb_scad.trace import format_trace
 
         sys.stdout.write(format_trace(result.steps, axis, f"{args.model}: sweep"))
-    csg = [(args.csg, to_csg(model.tree).encode())] if args.csg else []
+    csg = [(args.csg, to_csg(model.tree).encode())] if args.csg is not None else []
     return _write(
         args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model), csg
     )
@@ -265,11 +285,11 @@ def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> i
         *[
             (path, writer.export(graph, picture))
             for name, writer in WRITERS.items()
-            if (path := getattr(args, name))
+            if (path := getattr(args, name)) is not None
         ],
     ]
     if outputs:
-        write_outputs(outputs, sys.stdout.buffer)
+        write_outputs(outputs, sys.stdout.buffer, inputs=(args.model,))
     elif not args.trace:
         method = args.method + (" --raw" if args.raw else "")
         title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, method {method})"
