@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools figures bench bench-surface clean
+.PHONY: demo test lint tools figures bench bench-surface bench-booleans clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,12 +39,16 @@ $(BIN)/.bench: $(BIN)/.installed
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $@
 
-bench: $(BIN)/.bench bench-surface
+bench: $(BIN)/.bench bench-surface bench-booleans
 	MPLBACKEND=Agg $(BIN)/python bench/run.py
 
 # The surface sweep beside the solid sweep and the mesh route: bench/surface_vs_solid.md.
 bench-surface: $(BIN)/.installed
 	$(BIN)/python bench/surface_vs_solid.py
+
+# Exact booleans of boxes against manifold3d's: bench/booleans.md and bench/booleans.png.
+bench-booleans: $(BIN)/.installed
+	MPLBACKEND=Agg $(BIN)/python bench/booleans.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis

@@ -13,6 +13,7 @@ where a run takes under 10 s.  Writes bench/booleans.md and bench/booleans.png.
 from __future__ import annotations
 
 import argparse
+import math
 import random
 import statistics
 import sys
@@ -76,6 +77,18 @@ FAMILIES = {
 }
 
 
+LIMIT = 60.0  # seconds: manifold3d is not run where its growth predicts more
+
+
+def predicted(history: list[tuple[int, float]], n: int) -> float:
+    """Seconds at size n, extrapolated from the last two sizes on a log-log line."""
+    if len(history) < 2:
+        return 0.0
+    (n0, t0), (n1, t1) = history[-2:]
+    slope = max(1.0, math.log(t1 / t0) / math.log(n1 / n0))
+    return t1 * (n / n1) ** slope
+
+
 def timed(compute):
     times, value = [], None
     for _ in range(3):
@@ -131,25 +144,31 @@ def main() -> None:
     parser.add_argument("--max-n", type=int, default=100_000)
     args = parser.parse_args()
     sys.setrecursionlimit(100_000)
-    rows = []
+    rows, history, skipped = [], {}, {}
     for family, (make, sizes, about) in FAMILIES.items():
         for n in [s for s in sizes if s <= args.max_n]:
             tree = make(n)
-            model, evaluation = timed(lambda: exact(tree))
-            _, sweep = timed(lambda: reeb_scad.reeb_graph(Model(model.boxes, model.sources)))
-            booleans = manifold_booleans(tree)
+            model, evaluation = timed(lambda tree=tree: exact(tree))
+            boxes, sources = model.boxes, model.sources
+            _, sweep = timed(lambda b=boxes, s=sources: reeb_scad.reeb_graph(Model(b, s)))
+            guess = predicted(history.get(family, []), n)
+            booleans = manifold_booleans(tree) if guess <= LIMIT else None
+            if booleans is not None:
+                history.setdefault(family, []).append((n, booleans))
+            else:
+                skipped[(family, n)] = guess
             rows.append((family, about, n, evaluation, len(model), sweep, booleans))
             print(
                 f"{family} {n}: evaluation {evaluation:.3g} s, {len(model)} boxes, "
-                f"sweep {sweep:.3g} s, manifold3d {booleans:.3g} s",
+                f"sweep {sweep:.3g} s, manifold3d {booleans or guess:.3g} s",
                 file=sys.stderr,
             )
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "booleans.md").write_text(report(rows))
+    (args.out / "booleans.md").write_text(report(rows, skipped))
     plot(rows, args.out / "booleans.png")
 
 
-def report(rows) -> str:
+def report(rows, skipped) -> str:
     lines = [
         "# Exact booleans of boxes against manifold3d's",
         "",
@@ -166,16 +185,21 @@ def report(rows) -> str:
     ]
     for family, about, n, evaluation, boxes, sweep, booleans in rows:
         ours = evaluation + sweep
+        if booleans is None:
+            theirs, ratio = f"skipped (about {skipped[(family, n)]:.0f} s)", ""
+        else:
+            theirs, ratio = f"{booleans:.3g} s", f"{ours / booleans:.2g}x"
         lines.append(
             f"| {family} ({about}) | {n + 1 if family != 'random' else n} | {evaluation:.3g} s"
-            f" | {boxes} | {sweep:.3g} s | {ours:.3g} s | {booleans:.3g} s"
-            f" | {ours / booleans:.2g}x |"
+            f" | {boxes} | {sweep:.3g} s | {ours:.3g} s | {theirs} | {ratio} |"
         )
     lines += ["", "Growth of evaluation plus sweep, per family (time ratio over size ratio):", ""]
     for family in FAMILIES:
         mine = [(n, e + s) for f, _, n, e, _, s, _ in rows if f == family]
         for (n0, t0), (n1, t1) in zip(mine, mine[1:]):
-            lines.append(f"- {family}: {n0} to {n1} primitives, time x{t1 / t0:.3g} for size x{n1 / n0:.3g}")
+            lines.append(
+                f"- {family}: {n0} to {n1} primitives, time x{t1 / t0:.3g} for size x{n1 / n0:.3g}"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -189,7 +213,8 @@ def plot(rows, path: Path) -> None:
             continue
         sizes = [r[2] for r in mine]
         line = ax.loglog(sizes, [r[3] + r[5] for r in mine], "o-", label=f"{family}: exact + sweep")
-        ax.loglog(sizes, [r[6] for r in mine], "s--", color=line[0].get_color(),
+        done = [r for r in mine if r[6] is not None]
+        ax.loglog([r[2] for r in done], [r[6] for r in done], "s--", color=line[0].get_color(),
                   label=f"{family}: manifold3d booleans")  # fmt: skip
     ax.set_xlabel("primitives")
     ax.set_ylabel("seconds")

@@ -2,7 +2,7 @@
 
 For each file in ``tests/corpus/inputs.txt``: whether our CSG tree is
 OpenSCAD 2021.01's (the comparison of crosschecks/test_openscad_corpus),
-whether the tree is a union of translated cubes (then its Reeb graph, as
+whether the tree is boxes, booleans and quarter turns included (then its Reeb graph, as
 the summary line gives it), and the wall time of ``openscad -o out.csg``
 against ``reeb-scad FILE --csg out.csg`` on the same file, each a whole
 process, one run each, on this machine.  Writes ``bench/corpus.md``.
@@ -71,7 +71,7 @@ def report(rows: list[dict], repositories: dict) -> str:
         "2 shared cores: trees compared as in crosschecks/test_openscad_corpus, and each",
         "command's wall time as a whole process (Python's start-up included).",
         "",
-        "| repository | license | files | same tree as OpenSCAD | unions of cubes | "
+        "| repository | license | files | same tree as OpenSCAD | boxes | "
         "OpenSCAD, total | reeb-scad, total | ratio |",
         "|---|---|---:|---:|---:|---:|---:|---:|",
     ]
@@ -92,7 +92,7 @@ def report(rows: list[dict], repositories: dict) -> str:
         f"| **{sum(r['boxes'] is not None for r in rows)}** | {theirs:.1f} s | {ours:.1f} s "
         f"| {ours / theirs:.1f}x |"
     )
-    lines += ["", "## The unions of cubes and their Reeb graphs (height z)", ""]
+    lines += ["", "## The models of boxes and their Reeb graphs (height z)", ""]
     lines += ["| file | boxes | Reeb graph |", "|---|---:|---|"]
     for row in rows:
         if row["boxes"] is not None:

@@ -495,7 +495,7 @@ def _not_box_map(call: str) -> str:
         return "is not made of quarter turns about the axes"
     if call == "mirror":
         return "mirrors in a plane that is not perpendicular to an axis"
-    return "does not map boxes to boxes (it is not a signed permutation times a scale)"
+    return "does not map boxes to boxes (not a signed permutation times a scale)"
 
 
 def _resize_factors(newsize, auto, low, high) -> tuple:

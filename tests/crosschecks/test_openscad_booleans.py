@@ -13,7 +13,7 @@ solids only share (its booleans are not regularised): by volume alone.
 import numpy as np
 import pytest
 import trimesh
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from openscad import export, openscad
 from oracle import same_graph, signature
 from strategies import csg_programs, no_thin_contacts
@@ -105,6 +105,7 @@ def _off_volume(path) -> float:
 
 def _check(source: str, workdir) -> None:
     done, out = export(source, workdir, ".off")
+    assume("CGAL error" not in done.stderr)  # OpenSCAD's own failure: nothing to compare
     # OpenSCAD's booleans are not regularised: where solids only touch, it keeps the
     # face or edge they share (and warns that the result is not a manifold).
     skins = "may not be a valid 2-manifold" in done.stderr
