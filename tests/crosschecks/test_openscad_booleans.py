@@ -88,6 +88,10 @@ def _genera(mesh) -> list[int]:
     return sorted(int(g) for g in (2 - chi) // 2)
 
 
+class OpenscadFailed(Exception):
+    """OpenSCAD stopped on an internal error (a CGAL assertion) of its own."""
+
+
 def _off_volume(path) -> float:
     """The signed volume enclosed by an OFF file's faces (fans of its polygons)."""
     words = path.read_text().split()
@@ -105,7 +109,8 @@ def _off_volume(path) -> float:
 
 def _check(source: str, workdir) -> None:
     done, out = export(source, workdir, ".off")
-    assume("CGAL error" not in done.stderr)  # OpenSCAD's own failure: nothing to compare
+    if "CGAL error" in done.stderr:  # OpenSCAD's own failure: nothing to compare
+        raise OpenscadFailed(done.stderr)
     # OpenSCAD's booleans are not regularised: where solids only touch, it keeps the
     # face or edge they share (and warns that the result is not a manifold).
     skins = "may not be a valid 2-manifold" in done.stderr
@@ -149,4 +154,7 @@ def test_programs_evaluate_as_openscad(name, tmp_path):
 @settings(max_examples=40, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(source=csg_programs(max_cubes=5))
 def test_random_programs_evaluate_as_openscad(source, tmp_path):
-    _check(source, tmp_path)
+    try:
+        _check(source, tmp_path)
+    except OpenscadFailed:
+        assume(False)
