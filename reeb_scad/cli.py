@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -16,7 +17,8 @@ from reeb_scad.gcpause import paused_gc
 from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
 from reeb_scad.readwrite import WRITERS, write_outputs
-from reeb_scad.scad.parser import decode_source, read_source
+from reeb_scad.scad import parser as parser_module
+from reeb_scad.scad.parser import decode_source, read_limited, read_source
 from reeb_scad.text import summary
 
 EXAMPLES = """\
@@ -154,6 +156,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="print the sweep's steps: height, components below and above, event, graph change",
     )
     parser.add_argument("--strict", action="store_true", help="treat warnings as errors")
+    parser.add_argument(
+        "--max-input",
+        type=int,
+        default=parser_module.MAX_INPUT // 2**20,
+        metavar="MB",
+        help="read models of at most MB megabytes (default: %(default)s)",
+    )
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     return parser
 
@@ -164,9 +173,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     _check_usage(parser, args)
     try:
         with paused_gc():  # a run makes millions of acyclic objects; collections only slow it
-            return _run(args)
+            status = _run(args)
+            sys.stdout.flush()  # here, where a full disk or a closed pipe can still be told
+            return status
     except ReebScadError as exc:
         print(exc, file=sys.stderr)
+        return 1
+    except BrokenPipeError:  # the reader went away (| head): stop quietly, as Unix tools do
+        _silence_stdout()
+        return 1
+    except OSError as exc:
+        if exc.filename is not None:
+            raise
+        print(
+            f"<stdout>: error: cannot write to standard output: {exc.strerror or exc}",
+            file=sys.stderr,
+        )
+        _silence_stdout()
         return 1
     except KeyboardInterrupt:
         return 130
@@ -177,6 +200,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return 1
+
+
+def _silence_stdout() -> None:
+    """Point standard output at the null device, so that Python's exit flushes nothing."""
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, sys.stdout.fileno())
+    os.close(null)
 
 
 def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
@@ -216,7 +246,8 @@ def _run(args: argparse.Namespace) -> int:
         graph = result.graph()
         size = f"{len(mesh.triangles)} triangles"
         return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
-    text, name = _source(args.model)
+    parser_module.MAX_INPUT = args.max_input * 2**20  # for included files too
+    text, name = _source(args.model, parser_module.MAX_INPUT)
     options = {"defines": args.defines, "on_echo": _echo}
     if args.csg is not None and not any(getattr(args, name) is not None for name in WRITERS):
         evaluation = api.parse_tree(text, name, **options)
@@ -233,6 +264,8 @@ def _run(args: argparse.Namespace) -> int:
         from reeb_scad.compare import compare, format_comparison
 
         comparison = compare(model, axis)
+        if not _report(methods.contact_warnings(model, axis), args.strict):
+            return 1
         title = f"{args.model}: {len(model)} boxes; Reeb graphs of {args.axis}"
         sys.stdout.write(format_comparison(comparison, title))
         return 0 if comparison.ok else 1
@@ -258,11 +291,11 @@ def _run(args: argparse.Namespace) -> int:
     )
 
 
-def _source(model: str) -> tuple[str, str]:
+def _source(model: str, limit: int) -> tuple[str, str]:
     """The program's text and the name messages give it by."""
     if model == "-":
-        return decode_source(sys.stdin.buffer.read(), "<stdin>"), "<stdin>"
-    return read_source(model), model
+        return decode_source(read_limited(sys.stdin.buffer, "<stdin>", limit), "<stdin>"), "<stdin>"
+    return read_source(model, limit), model
 
 
 def _echo(line: str) -> None:

@@ -99,6 +99,15 @@ class OutputFileError(ReebScadError):
     """An output that cannot be written."""
 
 
+#: A message longer than this is shortened in the middle: a 1 MB value is not a message.
+MAX_MESSAGE = 400
+
+
 def _format(pos: SourcePos | None, file: str | None, severity: str, message: str) -> str:
     where = str(pos) if pos is not None else (file or "<input>")
+    if len(where) > MAX_MESSAGE:
+        where = where[: MAX_MESSAGE // 2] + " ... " + where[-MAX_MESSAGE // 4 :]
+    if len(message) > MAX_MESSAGE:
+        head, tail = message[: MAX_MESSAGE // 2], message[-MAX_MESSAGE // 2 :]
+        message = f"{head} ... ({len(message) - MAX_MESSAGE} characters) ... {tail}"
     return f"{where}: {severity}: {message}"

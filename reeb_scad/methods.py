@@ -183,6 +183,11 @@ def weak_contacts(model: Model, axis: int) -> list:
     return model.derived[key]
 
 
+def contact_warnings(model: Model, axis: int) -> list[Diagnostic]:
+    """A warning for each edge or corner contact that leaves two boxes apart along ``axis``."""
+    return [_contact_warning(model, c, axis) for c in weak_contacts(model, axis)]
+
+
 def _sweep(model: Model, axis: int, domain: str, options: Options) -> MethodResult:
     if domain == "solid":
         from reeb_scad.sweep.solid import sweep_solid
@@ -202,8 +207,7 @@ def _sweep(model: Model, axis: int, domain: str, options: Options) -> MethodResu
 
         raw = sweep_surface(model.boxes, axis, contacts=model.contacts, progress=options.progress)
         steps = []
-    warnings = [_contact_warning(model, c, axis) for c in weak_contacts(model, axis)]
-    return MethodResult(raw, axis, domain, "sweep", warnings, steps=steps)
+    return MethodResult(raw, axis, domain, "sweep", contact_warnings(model, axis), steps=steps)
 
 
 def _naive(model: Model, axis: int, domain: str, options: Options) -> MethodResult:

@@ -69,6 +69,11 @@ def as_boxes(boxes) -> np.ndarray:
         raise ValueError(f"boxes must have shape (n, 2, 3), not {array.shape}")
     if not np.isfinite(array).all():
         raise ValueError("box coordinates must be finite")
+    if len(array):
+        with np.errstate(over="ignore"):
+            span = array[:, 1].max(axis=0) - array[:, 0].min(axis=0)
+        if not np.isfinite(span).all():
+            raise ValueError("the boxes span more than a double can hold")
     if (array[:, 1] <= array[:, 0]).any():
         bad = int(np.nonzero((array[:, 1] <= array[:, 0]).any(axis=1))[0][0])
         raise ValueError(f"box {bad} does not have positive extent on every axis")

@@ -4,7 +4,9 @@ import json
 import os
 import re
 import shutil
+import stat
 import subprocess
+import sys
 
 import pytest
 from conftest import run_cli as run
@@ -110,6 +112,11 @@ def test_binary_junk_is_a_clean_error(tmp_path):
     path.write_bytes(bytes(range(256)) * 4)
     done = run(path)
     assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert done.stderr == (
+        f"{path}:1:1: error: not a text file (a NUL byte); an OpenSCAD model is text\n"
+    )
+    path.write_bytes(bytes(range(1, 256)) * 4)
+    done = run(path)
     assert done.stderr == f"{path}:2:118: error: invalid UTF-8 byte 0x80\n"
 
 
@@ -297,3 +304,80 @@ def test_surface_domain_of_the_sweep(models_dir):
     assert "(surface, method sweep)" in text and "2 min, 2 max" in text
     assert run(models_dir / "cup.scad", "--domain", "surface", "--method", "naive").returncode == 2
     assert run(models_dir / "cup.scad", "--domain", "surface", "--trace").returncode == 2
+
+
+# -- what the hostile-input survey found (each failed before it was fixed) ---------------------
+
+
+@pytest.mark.parametrize("method", ["sweep", "naive", "mesh"])
+def test_coordinates_spanning_more_than_a_double_are_an_error(tmp_path, method):
+    model = tmp_path / "far.scad"
+    model.write_text("cube(1e308);\ntranslate([-1e308, 0, 0]) cube(1e308);\n")
+    done = run(model, "--method", method)
+    assert done.returncode == 1, done.stderr
+    assert f"{model}:1:1: error: the model spans more than a double can hold along x" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_a_closed_standard_output_stops_quietly(tmp_path, models_dir):
+    reading, writing = os.pipe()
+    os.close(reading)  # nobody reads: every write is EPIPE
+    done = subprocess.run(
+        [sys.executable, "-m", "reeb_scad", models_dir / "torus.scad", "--dot", "-"],
+        stdout=writing,
+        stderr=subprocess.PIPE,
+        text=True,
+        timeout=120,
+    )
+    os.close(writing)
+    assert done.returncode == 1 and done.stderr == ""
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="making a device node needs root")
+def test_a_full_standard_output_is_an_error(tmp_path, models_dir):
+    full = tmp_path / "full"
+    os.mknod(full, 0o666 | stat.S_IFCHR, os.makedev(1, 7))  # our own /dev/full, in tmp
+    for extra in ([], ["--dot", "-"]):
+        with open(full, "wb") as stdout:
+            done = subprocess.run(
+                [sys.executable, "-m", "reeb_scad", models_dir / "torus.scad", *extra],
+                stdout=stdout,
+                stderr=subprocess.PIPE,
+                text=True,
+                timeout=120,
+            )
+        assert done.returncode == 1
+        assert done.stderr == (
+            "<stdout>: error: cannot write to standard output: No space left on device\n"
+        )
+
+
+def test_compare_keeps_the_contact_warnings_and_strict_stops_on_them(tmp_path):
+    model = tmp_path / "edge.scad"
+    model.write_text("cube(1);\ntranslate([1, 1, 0]) cube(1);\n")
+    done = run(model, "--compare")
+    assert done.returncode == 0 and "touch only at an edge" in done.stderr
+    done = run(model, "--compare", "--strict")
+    assert done.returncode == 1 and "error: this cube and the cube at" in done.stderr
+
+
+def test_a_model_of_dropped_cubes_says_which_and_where(tmp_path):
+    model = tmp_path / "flat.scad"
+    model.write_text("cube(-1);\ncube(0);\n")
+    done = run(model)
+    assert done.returncode == 1
+    assert done.stderr.strip() == (
+        f"{model}:1:1: error: the model has no geometry: "
+        "cube(size=[-1, -1, -1]) has no volume and adds no geometry"
+    )
+
+
+def test_messages_do_not_repeat_a_huge_value(tmp_path):
+    model = tmp_path / "huge.scad"
+    model.write_text("x = [" + ",".join(["1"] * 100_000) + "];\ncube(x);\n")
+    done = run(model)
+    assert done.returncode == 0 and "warning: cube(size=[1, 1, 1" in done.stderr
+    assert max(len(line) for line in done.stderr.splitlines()) < 600
+    model.write_text("cube(" + "b" * 10**6 + ");\n")
+    done = run(model)
+    assert max(len(line) for line in done.stderr.splitlines()) < 600

@@ -96,7 +96,24 @@ class Boxes:
             boxes = boxes[~thin]
             sources = [s for s, t in zip(sources, thin) if not t]
         if not len(boxes):
+            dropped = [w for w in self.warnings if w.pos is not None]
+            if dropped:  # say which cube went, and why
+                raise BadValueError(
+                    f"the model has no geometry: {dropped[0].message}", dropped[0].pos, file=file
+                )
             raise BadValueError("the model has no geometry", file=file)
+        low, high = boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)
+        with np.errstate(over="ignore"):
+            span = high - low
+        if not np.isfinite(span).all():
+            axis = int(np.nonzero(~np.isfinite(span))[0][0])
+            row = int(np.argmax(boxes[:, 1, axis]))
+            raise BadValueError(
+                f"the model spans more than a double can hold along {'xyz'[axis]} "
+                f"(from {low[axis]:g} to {high[axis]:g})",
+                sources[row],
+                file=file,
+            )
         return boxes, tuple(sources)
 
 

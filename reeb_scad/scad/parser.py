@@ -6,6 +6,8 @@ large generated files (10^5 statements) parse in one pass.
 
 from __future__ import annotations
 
+import bisect
+import math
 import re
 import threading
 from fractions import Fraction
@@ -17,6 +19,7 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from reeb_scad.errors import InputFileError, ScadSyntaxError, SourcePos
+from reeb_scad.gcpause import paused_gc
 from reeb_scad.scad import ast
 
 # Decimal exponents beyond this are settled without building huge integers:
@@ -33,25 +36,45 @@ def grammar_text() -> str:
     return source_tree.read_text(encoding="utf-8")
 
 
-def parse_number(text: str) -> Fraction | None:
-    """The exact value of an OpenSCAD number literal; ``None`` if it overflows a double."""
+def parse_number(text: str) -> int | Fraction | None:
+    """The exact value of an OpenSCAD number literal; ``None`` if it overflows a double.
+
+    Literals of more significant digits than a double could ever tell apart
+    (over 800) are read as the double nearest them, as OpenSCAD reads every
+    literal; exponents too large or small for a double give ``None`` or 0.
+
+    >>> parse_number("12"), parse_number("0.25"), parse_number("1e400"), parse_number("1e-20000")
+    (12, Fraction(1, 4), None, 0)
+    """
+    if len(text) < 300 and text.isdigit():  # the common case, at once
+        return int(text)
     mantissa, _, exponent_text = text.lower().partition("e")
     whole, _, decimals = mantissa.partition(".")
+    significant = (whole + decimals).lstrip("0")
+    if not significant:
+        return 0
+    exponent_digits = exponent_text.lstrip("+-").lstrip("0")
+    if len(exponent_digits) > 6:  # beyond any double, either way
+        return 0 if exponent_text.startswith("-") else None
     exponent = int(exponent_text or 0) - len(decimals)
-    digits = int((whole + decimals) or "0")
-    if digits == 0:
-        return Fraction(0)
-    if exponent + len(str(digits)) > 400:
+    if len(significant) > 800:
+        value = float(text)
+        return None if value == math.inf else Fraction(value)
+    digits = int(significant)
+    if exponent + len(significant) > 400:
         return None
     if exponent < -_MAX_EXPONENT:
-        return Fraction(0)
+        return 0
     if exponent >= 0:
-        value = Fraction(digits * 10**exponent)
+        value = digits * 10**exponent
     else:
         value = Fraction(digits, 10**-exponent)
     return value if value <= _DOUBLE_MAX else None
 
 
+_UNREAD = object()
+_CLOSED_STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
+_BLANKS = " \t\r\n"
 _DOUBLE_MAX = Fraction(1.7976931348623157e308)
 
 
@@ -228,26 +251,49 @@ class _Builder(Transformer):
         return ast.Variable(str(items[0]), self._pos(items[0]))
 
     def number_vector(self, items):
-        """A vector of number literals lexed as one token: its items, with their positions."""
+        """A vector of number literals lexed as one token: its items, with their positions.
+
+        Linear in the token's length: line breaks are found once, and each
+        distinct literal is read once.
+        """
         token = items[0]
         text = str(token)
-        values = []
-        for match in _SIGNED_NUMBER.finditer(text):
-            literal = match.group("number")
-            number = ast.Number(
-                parse_number(literal), literal, self._offset(token, text, match.start("number"))
-            )
-            if match.group("minus") is not None:
-                number = ast.Negate(number, self._offset(token, text, match.start("minus")))
-            values.append(number)
+        breaks = [m.start() for m in re.finditer("\n", text)]
+        values, known = [], {}
+        file, line, column = self.file, token.line, token.column
+        add, number_node, position = values.append, ast.Number, SourcePos  # bound once: fast
+        at = 1  # each item's first character; the token is "[item, item, ...]"
+        for piece in text[1:-1].split(","):
+            start = at
+            at += len(piece) + 1
+            item = piece.lstrip(_BLANKS)
+            start += len(piece) - len(item)
+            minus = None
+            if item.startswith("-"):
+                minus = start
+                rest = item[1:]
+                item = rest.lstrip(_BLANKS)
+                start += 1 + len(rest) - len(item)
+            literal = item.rstrip(_BLANKS)
+            value = known.get(literal, _UNREAD)
+            if value is _UNREAD:
+                value = known[literal] = parse_number(literal)
+            if breaks:
+                pos = self._offset(token, breaks, start)
+            else:
+                pos = position(file, line, column + start)
+            number = number_node(value, literal, pos)
+            if minus is not None:
+                number = ast.Negate(number, self._offset(token, breaks, minus))
+            add(number)
         return ast.Vector(tuple(values), self._pos(token))
 
-    def _offset(self, token: Token, text: str, offset: int) -> SourcePos:
-        """The position of ``text[offset]``, ``text`` being the text of ``token``."""
-        newlines = text.count("\n", 0, offset)
+    def _offset(self, token: Token, breaks: list[int], offset: int) -> SourcePos:
+        """The position of character ``offset`` of ``token`` (its line breaks at ``breaks``)."""
+        newlines = bisect.bisect_left(breaks, offset)
         if not newlines:
             return SourcePos(self.file, token.line, token.column + offset)
-        return SourcePos(self.file, token.line + newlines, offset - text.rfind("\n", 0, offset))
+        return SourcePos(self.file, token.line + newlines, offset - breaks[newlines - 1])
 
     def vector(self, items):
         return ast.Vector(tuple(items[1:]), self._pos(items[0]))
@@ -304,7 +350,6 @@ def _path_of(token: Token) -> str:
     return text[text.index("<") + 1 : -1]
 
 
-_SIGNED_NUMBER = re.compile(r"(?P<minus>-)?[ \t\r\n]*(?P<number>(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?)")
 
 _lock = threading.Lock()
 
@@ -334,20 +379,56 @@ def decode_source(data: bytes, file: str | None = None) -> str:
     return text.removeprefix("\ufeff")
 
 
-def read_source(path) -> str:
-    """The text of a source file; :class:`InputFileError` when it cannot be read."""
+#: The largest source read, in bytes, unless the caller allows more (``--max-input``).
+MAX_INPUT = 256 * 2**20
+_CHUNK = 2**20
+
+
+def read_source(path, limit: int | None = None) -> str:
+    """The text of a source file; :class:`InputFileError` when it cannot be read.
+
+    Read a chunk at a time and checked as it comes: a NUL byte (no text
+    has one) stops the read at once, and so does a file past ``limit``
+    bytes (:data:`MAX_INPUT` by default), so ``/dev/zero`` costs nothing.
+    """
     name = str(path)
     try:
-        data = Path(path).read_bytes()
+        with open(path, "rb") as stream:  # noqa: PTH123
+            return decode_source(read_limited(stream, name, limit), name)
     except OSError as exc:
         raise InputFileError(f"cannot read the file: {exc.strerror or exc}", file=name) from None
-    return decode_source(data, name)
+
+
+def read_limited(stream, name: str, limit: int | None = None) -> bytes:
+    """All the bytes of a binary stream, refusing non-text and more than ``limit`` bytes."""
+    limit = MAX_INPUT if limit is None else limit
+    chunks, size = [], 0
+    while True:
+        chunk = stream.read(_CHUNK)
+        if not chunk:
+            return b"".join(chunks)
+        nul = chunk.find(b"\0")
+        if nul >= 0:
+            before = b"".join(chunks[-1:]) + chunk[:nul]  # a line is not longer than a chunk
+            line = sum(c.count(b"\n") for c in chunks) + chunk.count(b"\n", 0, nul) + 1
+            column = len(before) - (before.rfind(b"\n") + 1) + 1
+            raise InputFileError(
+                "not a text file (a NUL byte); an OpenSCAD model is text",
+                SourcePos(name, line, column),
+            )
+        size += len(chunk)
+        if size > limit:
+            raise InputFileError(
+                f"the input is larger than {limit // 2**20} MB; --max-input MB reads more",
+                file=name,
+            )
+        chunks.append(chunk)
 
 
 def parse_program(text: str, file: str | None = None) -> ast.Program:
     """Parse OpenSCAD source into a :class:`~reeb_scad.scad.ast.Program`."""
     lark, builder = _parser()
-    with _lock:
+    with _lock, paused_gc():  # the syntax tree is acyclic: collections only slow it
         builder.file = file
         try:
             return lark.parse(text)
@@ -385,6 +466,8 @@ def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> ScadSynt
     if rest == "/*":
         return ScadSyntaxError("syntax error: unterminated /* comment", pos)
     if rest[:1] == '"':
+        if _CLOSED_STRING.match(text, offset):
+            return ScadSyntaxError("syntax error: unexpected string", pos)
         return ScadSyntaxError("syntax error: unterminated string", pos)
     if isinstance(exc, UnexpectedCharacters):
         char = text[exc.pos_in_stream]

@@ -308,3 +308,53 @@ def test_number_vector_token_leaves_other_brackets_alone():
     # An expression inside, and indexing right after a name, use the general rules.
     assert isinstance(only("cube([1 + 2, 3]);").arguments[0].value, ast.Vector)
     assert isinstance(only("cube(v[0]);").arguments[0].value, ast.Index)
+
+
+# -- what the hostile-input survey found (each failed before it was fixed) ---------------------
+
+
+@pytest.mark.parametrize(
+    "text, value",
+    [
+        ("1" + "0" * 5000, None),  # beyond a double: marked, not a ValueError
+        ("0." + "0" * 5000 + "1", Fraction(1, 10**5001)),  # exact still
+        ("0." + "0" * 20000 + "1", 0),  # below the smallest exponent kept: zero
+        ("1e" + "9" * 5000, None),
+        ("1e-" + "9" * 5000, 0),
+        ("7" * 900 + ".5", None),
+        ("0." + "3" * 900, Fraction(float("0." + "3" * 900))),  # read as OpenSCAD, a double
+    ],
+)
+def test_huge_number_literals_are_values_not_tracebacks(text, value):
+    assert parse_number(text) == value
+
+
+def test_a_closed_string_where_a_statement_belongs_is_not_unterminated():
+    with pytest.raises(ReebScadError, match="m.scad:1:1: error: syntax error: unexpected string"):
+        parse_program('"abc";', "m.scad")
+    with pytest.raises(ReebScadError, match="syntax error: unterminated string"):
+        parse_program('"abc\n;', "m.scad")
+
+
+def test_long_number_vectors_keep_every_position():
+    items = [f"{'-' if k % 3 == 0 else ''}{k}" for k in range(3001)]
+    text = "x = [" + ",\n  ".join(items) + "];"
+    (assignment,) = parse_program(text, "m.scad").body
+    last = assignment.value.items[-1]
+    assert (last.pos.line, last.pos.column) == (3001, 3)  # "  -3000": the minus sign
+    assert (last.operand.pos.line, last.operand.pos.column) == (3001, 4)
+    assert assignment.value.items[1].pos.line == 2
+
+
+def test_inputs_are_read_in_bounds(tmp_path, monkeypatch):
+    from reeb_scad.scad import parser
+
+    zeros = tmp_path / "zeros.scad"
+    zeros.write_bytes(b"cube(1);" + bytes(4 * 2**20))
+    with pytest.raises(ReebScadError, match=r"zeros.scad:1:9: error: not a text file \(a NUL"):
+        parser.read_source(zeros)
+    big = tmp_path / "big.scad"
+    big.write_bytes(b" " * (3 * 2**20) + b"cube(1);")
+    with pytest.raises(ReebScadError, match="the input is larger than 2 MB; --max-input"):
+        parser.read_source(big, limit=2 * 2**20)
+    assert parser.read_source(big).endswith("cube(1);")
