@@ -5,7 +5,9 @@ Each node sits at its true height; the horizontal order comes from Graphviz's
 of nodes), else from the nodes' representative points.  Arcs are curves and
 parallel arcs bow apart, so loops are visible.  Nodes are coloured by kind,
 with a legend.  Every node and arc artist has a ``gid`` (``NAME-node-N``,
-``NAME-arc-U-V-K``), which SVG output keeps as element ids.
+``NAME-arc-U-V-K``), which SVG output keeps as element ids; graphs of more
+than :data:`ARTIST_LIMIT` nodes or arcs are drawn as one collection of arcs
+(``NAME-arcs``) and one of nodes per kind (``NAME-nodes-KIND``), fast.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from reeb_scad.graph import KINDS
 from reeb_scad.readwrite.dot import COLOURS, to_dot
 
 DOT_LIMIT = 3000  # larger graphs are laid out from their points (dot gets slow)
+ARTIST_LIMIT = 2000  # larger graphs are drawn as a few collections, not an artist each
 
 
 def horizontal_order(graph: nx.MultiDiGraph) -> dict[int, float]:
@@ -122,10 +125,17 @@ def _frame(graph, ax, x_limits) -> None:
 
 
 def _draw_arcs(graph, ax, x, bow: float, highlight: set, faded: set, name: str) -> None:
-    """Every arc as a quadratic curve, parallel arcs bowed apart by ``bow``."""
+    """Every arc as a quadratic curve, parallel arcs bowed apart by ``bow``.
+
+    Up to :data:`ARTIST_LIMIT` arcs each is its own arrow (with its own gid);
+    beyond, all of them are one collection of curves, which draws in seconds.
+    """
     from matplotlib.patches import FancyArrowPatch
     from matplotlib.path import Path
 
+    if graph.number_of_edges() > ARTIST_LIMIT:
+        _draw_arc_collection(graph, ax, x, bow, name)
+        return
     for u, v in sorted(set(graph.edges())):
         count = graph.number_of_edges(u, v)
         (x0, y0), (x1, y1) = (x[u], graph.nodes[u]["height"]), (x[v], graph.nodes[v]["height"])
@@ -147,8 +157,40 @@ def _draw_arcs(graph, ax, x, bow: float, highlight: set, faded: set, name: str) 
             ax.add_patch(arrow)
 
 
+def _draw_arc_collection(graph, ax, x, bow: float, name: str) -> None:
+    from matplotlib.collections import PathCollection
+    from matplotlib.path import Path
+
+    paths = []
+    codes = [Path.MOVETO, Path.CURVE3, Path.CURVE3]
+    for u, v in sorted(set(graph.edges())):
+        count = graph.number_of_edges(u, v)
+        (x0, y0), (x1, y1) = (x[u], graph.nodes[u]["height"]), (x[v], graph.nodes[v]["height"])
+        for k in range(count):
+            control = ((x0 + x1) / 2 + 2 * (k - (count - 1) / 2) * bow, (y0 + y1) / 2)
+            paths.append(Path([(x0, y0), control, (x1, y1)], codes))
+    arcs = PathCollection(paths, facecolors="none", edgecolors="#444444", linewidths=0.6, zorder=1)
+    arcs.set_gid(f"{name}-arcs")
+    ax.add_collection(arcs)
+
+
 def _draw_nodes(graph, ax, x, size: float, highlight: set, faded: set, name: str) -> None:
-    """Every node at its height, coloured by kind."""
+    """Every node at its height, coloured by kind (one collection per kind for big graphs)."""
+    if graph.number_of_nodes() > ARTIST_LIMIT:
+        for kind in KINDS:
+            mine = [n for n, k in graph.nodes(data="kind") if k == kind]
+            if mine:
+                ax.scatter(
+                    [x[n] for n in mine],
+                    [graph.nodes[n]["height"] for n in mine],
+                    s=size,
+                    zorder=3,
+                    gid=f"{name}-nodes-{kind}",
+                    color=COLOURS[kind],
+                    edgecolors="black",
+                    linewidths=0.3,
+                )
+        return
     for node, data in graph.nodes(data=True):
         ax.scatter(
             [x[node]],
@@ -176,5 +218,7 @@ def _legend(graph, ax) -> None:
 def drawn_counts(ax) -> tuple[int, int]:
     """The nodes and arcs of Reeb graphs drawn on ``ax`` (counted by their gids)."""
     nodes = sum("-node-" in (c.get_gid() or "") for c in ax.collections)
+    nodes += sum(len(c.get_offsets()) for c in ax.collections if "-nodes-" in (c.get_gid() or ""))
     arcs = sum("-arc-" in (p.get_gid() or "") for p in ax.patches)
+    arcs += sum(len(c.get_paths()) for c in ax.collections if (c.get_gid() or "").endswith("-arcs"))
     return nodes, arcs

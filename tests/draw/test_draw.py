@@ -63,6 +63,19 @@ def test_graph_of_hundreds_of_nodes():
     assert len(svg_ids(render(fig, "svg").decode(), "-node-")) == 400
 
 
+def test_graphs_of_thousands_of_arcs_are_a_few_collections():
+    """A 5000-piece checkerboard: one collection of arcs, one of nodes per kind (it was
+    one artist per arc, and a 20,000-piece board did not draw in 400 s)."""
+    boxes = np.array([[[i, j, 0], [i + 1, j + 1, 1]] for i in range(100) for j in range(100)
+                      if (i + j) % 2 == 0], float)  # fmt: skip
+    graph = reeb_scad.reeb_graph(boxes)
+    fig = new_figure()
+    ax = draw_reeb_graph(graph, fig.add_subplot())
+    assert drawn_counts(ax) == (10_000, 5000)
+    assert len(ax.collections) <= 1 + 2 * 5 and not ax.patches  # arcs; nodes and legend by kind
+    assert png_size(render(fig, "png"))[0] > 0
+
+
 def test_cli_pictures(tmp_path):
     png, svg = tmp_path / "m.png", tmp_path / "m.svg"
     done = run(MODELS / "crown.scad", "--axis", "y", "--png", png, "--svg", svg)
