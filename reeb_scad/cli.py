@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
+import threading
 import time
 from collections.abc import Sequence
 from functools import cache
@@ -58,6 +60,7 @@ its progress on standard error.  Exit status: 0 done, 1 bad input or output
 MAX_WARNINGS = 20
 PROGRESS_AFTER = 2.0  # seconds: a sweep that runs this long reports its progress on stderr
 PROGRESS_PERIOD = 2.0  # seconds between reports
+NAIVE_WARN = 500  # boxes: beyond, --method naive warns of its cost
 
 
 class _Progress:
@@ -78,6 +81,40 @@ class _Progress:
                 file=sys.stderr,
                 flush=True,
             )
+
+
+class _Heartbeat:
+    """Says on stderr which stage runs, once it has run PROGRESS_AFTER seconds, and again
+    every PROGRESS_PERIOD seconds: reading, evaluating, meshing, the paper's algorithm,
+    drawing and writing report so, as the sweep reports its percentage."""
+
+    def __init__(self) -> None:
+        self.stage: str | None = None
+        self.start = self.next = 0.0
+        self.thread = threading.Thread(target=self._beat, name="reeb-scad-progress", daemon=True)
+
+    @contextlib.contextmanager
+    def __call__(self, stage: str):
+        self.start = time.monotonic()
+        self.next = self.start + PROGRESS_AFTER
+        self.stage = stage
+        if not self.thread.is_alive():
+            self.thread.start()
+        try:
+            yield
+        finally:
+            self.stage = None
+
+    def _beat(self) -> None:
+        while True:
+            time.sleep(0.25)
+            stage, now = self.stage, time.monotonic()
+            if stage is not None and now >= self.next:
+                self.next = now + PROGRESS_PERIOD
+                print(f"reeb-scad: {stage} ({now - self.start:.0f} s)", file=sys.stderr, flush=True)
+
+
+_stage = _Heartbeat()
 
 
 class _Once(argparse.Action):
@@ -241,43 +278,57 @@ def _run(args: argparse.Namespace) -> int:
     if is_mesh_file(args.model):
         from reeb_scad.mesh.files import load_mesh
 
-        mesh = load_mesh(args.model)
-        result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)
+        with _stage("reading the mesh"):
+            mesh = load_mesh(args.model)
+        with _stage("computing the Reeb graph of the mesh"):
+            result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)
         graph = result.graph()
         size = f"{len(mesh.triangles)} triangles"
         return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
     parser_module.MAX_INPUT = args.max_input * 2**20  # for included files too
-    text, name = _source(args.model, parser_module.MAX_INPUT)
+    with _stage("reading the model"):
+        text, name = _source(args.model, parser_module.MAX_INPUT)
     options = {"defines": args.defines, "on_echo": _echo}
     if args.csg is not None and not any(getattr(args, name) is not None for name in WRITERS):
-        evaluation = api.parse_tree(text, name, **options)
+        with _stage("evaluating the program"):
+            evaluation = api.parse_tree(text, name, **options)
         if not _report(evaluation.warnings, args.strict):
             return 1
         write_outputs(
             [(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer, inputs=(name,)
         )
         return 0
-    model = api.parse(text, name, **options)
+    with _stage("evaluating the program"):
+        model = api.parse(text, name, **options)
     if not _report(model.warnings, args.strict):
         return 1
     if args.compare:
         from reeb_scad.compare import compare, format_comparison
 
-        comparison = compare(model, axis)
+        with _stage("running every method"):
+            comparison = compare(model, axis)
         if not _report(methods.contact_warnings(model, axis), args.strict):
             return 1
         title = f"{args.model}: {len(model)} boxes; Reeb graphs of {args.axis}"
         sys.stdout.write(format_comparison(comparison, title))
         return 0 if comparison.ok else 1
-    result = methods.run(
-        model,
-        axis,
-        args.domain,
-        args.method,
-        raw=args.raw,
-        trace=args.trace,
-        progress=_Progress(),
-    )
+    if args.method == "naive" and len(model) > NAIVE_WARN:
+        print(
+            f"{args.model}: note: --method naive is the paper's Algorithm 1, O(n^3): "
+            f"{len(model)} boxes may take minutes (the sweep takes seconds)",
+            file=sys.stderr,
+        )
+    stage = "sweeping" if args.method == "sweep" else f"running --method {args.method}"
+    with _stage(stage) if args.method != "sweep" else contextlib.nullcontext():
+        result = methods.run(
+            model,
+            axis,
+            args.domain,
+            args.method,
+            raw=args.raw,
+            trace=args.trace,
+            progress=_Progress(),
+        )
     if not _report(result.diagnostics, args.strict):
         return 1
     graph = result.graph()
@@ -313,17 +364,18 @@ def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
 
 def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> int:
     picture = cache(picture)  # drawn once, for --png and --svg alike
-    outputs = [
-        *outputs,
-        *[
-            (path, writer.export(graph, picture))
-            for name, writer in WRITERS.items()
-            if (path := getattr(args, name)) is not None
-        ],
-    ]
-    if outputs:
-        write_outputs(outputs, sys.stdout.buffer, inputs=(args.model,))
-    elif not args.trace:
+    with _stage("drawing and writing the outputs"):
+        outputs = [
+            *outputs,
+            *[
+                (path, writer.export(graph, picture))
+                for name, writer in WRITERS.items()
+                if (path := getattr(args, name)) is not None
+            ],
+        ]
+        if outputs:
+            write_outputs(outputs, sys.stdout.buffer, inputs=(args.model,))
+    if not outputs and not args.trace:
         method = args.method + (" --raw" if args.raw else "")
         title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, method {method})"
         sys.stdout.write(summary(graph, title))

@@ -103,8 +103,11 @@ def test_bad_models_exit_1_without_traceback(tmp_path, source, message):
         return
     assert done.returncode == 1
     assert done.stdout == ""
-    assert done.stderr == f"{path}{message}" + done.stderr[len(f"{path}{message}") :]
-    assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+    said = "".join(
+        line for line in done.stderr.splitlines(True) if not line.startswith("reeb-scad: ")
+    )
+    assert said == f"{path}{message}" + said[len(f"{path}{message}") :]
+    assert said.count("\n") == 1 and "Traceback" not in done.stderr  # progress lines aside
 
 
 def test_binary_junk_is_a_clean_error(tmp_path):
@@ -381,3 +384,20 @@ def test_messages_do_not_repeat_a_huge_value(tmp_path):
     model.write_text("cube(" + "b" * 10**6 + ");\n")
     done = run(model)
     assert max(len(line) for line in done.stderr.splitlines()) < 600
+
+
+def test_long_stages_report_progress(tmp_path, monkeypatch, capsys):
+    """Every stage says it is running once it runs PROGRESS_AFTER seconds (here: at once)."""
+    from reeb_scad import cli
+
+    monkeypatch.setattr(cli, "PROGRESS_AFTER", 0.0)
+    model = tmp_path / "many.scad"
+    model.write_text(
+        "function s(n) = n == 0 ? 0 : n + s(n - 1);\nk = [for (i = [0:300]) s(200)];\n"
+        "for (i = [0:599]) translate([2 * i, 0, 0]) cube(1);\n"
+    )
+    assert main([str(model), "--method", "naive", "--json", str(tmp_path / "g.json")]) == 0
+    said = capsys.readouterr().err
+    assert "reeb-scad: evaluating the program (" in said
+    assert "note: --method naive is the paper's Algorithm 1, O(n^3): 600 boxes" in said
+    assert "reeb-scad: running --method naive (" in said

@@ -95,7 +95,7 @@ def test_sources_follow_boxes():
         ("", "m.scad: error: the model has no geometry"),
         ("// nothing\n;", "m.scad: error: the model has no geometry"),
         ("union();", "m.scad: error: the model has no geometry"),
-        ("cube(0);", "m.scad: error: the model has no geometry"),
+        ("cube(0);", "m.scad:1:1: error: the model has no geometry: cube(size=[0, 0, 0]) has no"),
         ('assert(1 == 2, "too small") cube();', "m.scad:1:1: error: Assertion '(1 == 2)' failed"),
         ("function f(n) = 1 + f(n + 1);\ncube(f(0));", "m.scad:1:22: error: Recursion detected"),
         ("module m(n) { m(n + 1); }\nm(0);", "m.scad:1:15: error: Recursion detected calling"),
