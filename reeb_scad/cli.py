@@ -14,7 +14,7 @@ from functools import cache
 from reeb_scad import api, methods
 from reeb_scad.axes import axis_index
 from reeb_scad.csg.writer import to_csg
-from reeb_scad.errors import ReebScadError
+from reeb_scad.errors import Diagnostic, ReebScadError
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
@@ -280,6 +280,8 @@ def _run(args: argparse.Namespace) -> int:
 
         with _stage("reading the mesh"):
             mesh = load_mesh(args.model)
+        if not _report(_mesh_warnings(mesh, args.model), args.strict):
+            return 1
         with _stage("computing the Reeb graph of the mesh"):
             result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)
         graph = result.graph()
@@ -340,6 +342,17 @@ def _run(args: argparse.Namespace) -> int:
     return _write(
         args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model), csg
     )
+
+
+def _mesh_warnings(mesh, name: str) -> list[Diagnostic]:
+    """A mesh that encloses no volume is a flat surface: its graph is seldom what was meant."""
+    import numpy as np
+
+    extent = float(np.ptp(mesh.vertices, axis=0).max()) if len(mesh.vertices) else 0.0
+    if abs(mesh.volume()) <= 1e-12 * max(extent, 1e-300) ** 3:
+        return [Diagnostic("the mesh encloses no volume: it is flat (two sides of one sheet)",
+                           file=name)]  # fmt: skip
+    return []
 
 
 def _source(model: str, limit: int) -> tuple[str, str]:

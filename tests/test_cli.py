@@ -401,3 +401,33 @@ def test_long_stages_report_progress(tmp_path, monkeypatch, capsys):
     assert "reeb-scad: evaluating the program (" in said
     assert "note: --method naive is the paper's Algorithm 1, O(n^3): 600 boxes" in said
     assert "reeb-scad: running --method naive (" in said
+
+
+TETRAHEDRON = "3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n"
+
+
+@pytest.mark.parametrize(
+    "name, data, message",
+    [
+        ("nan.off", "OFF\n4 4 0\nnan 0 0\n1 0 0\n0 1 0\n0 0 1\n" + TETRAHEDRON,
+         "error: the mesh has vertices that are not finite numbers"),
+        ("huge.off", "OFF\n1000000000000 1 0\n0 0 0\n",
+         "error: cannot read the mesh: the file is not a valid OFF file"),
+        ("junk.stl", b"\xff" * 80 + (5).to_bytes(4, "little") + b"\x01" * 30,
+         "error: the file holds no triangles"),
+    ],
+)  # fmt: skip
+def test_bad_mesh_files_say_so_in_our_words(tmp_path, name, data, message):
+    path = tmp_path / name
+    path.write_bytes(data if isinstance(data, bytes) else data.encode())
+    done = run(path)
+    assert done.returncode == 1 and done.stderr == f"{path}: {message}\n"
+
+
+def test_a_flat_mesh_is_warned_of(tmp_path):
+    path = tmp_path / "flat.off"  # a tetrahedron pressed flat: closed, and no volume
+    path.write_text("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0.3 0.3 0\n" + TETRAHEDRON)
+    done = run(path)
+    assert done.returncode == 0
+    assert f"{path}: warning: the mesh encloses no volume" in done.stderr
+    assert run(path, "--strict").returncode == 1

@@ -33,6 +33,11 @@ class TriangleMesh:
     def euler_characteristic(self) -> int:
         return len(self.vertices) - len(self.edges.endpoints) + len(self.triangles)
 
+    def volume(self) -> float:
+        """The signed volume the surface encloses (positive when its triangles face out)."""
+        a, b, c = (self.vertices[self.triangles[:, k]] for k in range(3))
+        return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6)
+
     def components(self) -> np.ndarray:
         """A component label for every vertex (labels are 0..k-1)."""
         return label_components(len(self.vertices), self.edges.endpoints)
