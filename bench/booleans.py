@@ -15,9 +15,7 @@ from __future__ import annotations
 import argparse
 import math
 import random
-import statistics
 import sys
-import time
 from fractions import Fraction
 from pathlib import Path
 
@@ -28,6 +26,9 @@ import reeb_scad  # noqa: E402
 from reeb_scad.csg.boxes import tree_boxes  # noqa: E402
 from reeb_scad.csg.tree import Node, translation  # noqa: E402
 from reeb_scad.model import Model  # noqa: E402
+
+sys.path.insert(0, str(HERE))
+from surface_vs_solid import timed  # noqa: E402  (median of 3 runs under 10 s)
 
 
 def _cube(lo, size) -> Node:
@@ -87,17 +88,6 @@ def predicted(history: list[tuple[int, float]], n: int) -> float:
     (n0, t0), (n1, t1) = history[-2:]
     slope = max(1.0, math.log(t1 / t0) / math.log(n1 / n0))
     return t1 * (n / n1) ** slope
-
-
-def timed(compute):
-    times, value = [], None
-    for _ in range(3):
-        start = time.perf_counter()
-        value = compute()
-        times.append(time.perf_counter() - start)
-        if times[-1] > 10:
-            break
-    return value, statistics.median(times)
 
 
 def exact(tree: Node):

@@ -35,24 +35,24 @@ def _model_and_cells(source: str):
     return model, cells
 
 
-@settings(max_examples=1000)
-@given(csg_programs(), AXIS)
-def test_solid_sweep_matches_the_cell_oracle(source, axis):
+def _solid_agrees(source: str, axis: int) -> None:
     model, cells = _model_and_cells(source)
     if model is None:
         return
     fast, slow = reeb_scad.reeb_graph(model, axis=axis), oracle_graph(cells, axis)
     assert same_graph(fast, slow), (source, signature(fast), signature(slow))
+
+
+@settings(max_examples=1000)
+@given(csg_programs(), AXIS)
+def test_solid_sweep_matches_the_cell_oracle(source, axis):
+    _solid_agrees(source, axis)
 
 
 @settings(max_examples=500)
 @given(csg_programs(max_cubes=9, transforms=False), AXIS)
 def test_solid_sweep_on_untransformed_programs(source, axis):
-    model, cells = _model_and_cells(source)
-    if model is None:
-        return
-    fast, slow = reeb_scad.reeb_graph(model, axis=axis), oracle_graph(cells, axis)
-    assert same_graph(fast, slow), (source, signature(fast), signature(slow))
+    _solid_agrees(source, axis)
 
 
 @settings(max_examples=600)
