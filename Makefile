@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools figures bench bench-surface bench-booleans clean
+.PHONY: demo test lint tools figures bench bench-surface bench-booleans bench-hostile clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,7 +39,7 @@ $(BIN)/.bench: $(BIN)/.installed
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $@
 
-bench: $(BIN)/.bench bench-surface bench-booleans
+bench: $(BIN)/.bench bench-surface bench-booleans bench-hostile
 	MPLBACKEND=Agg $(BIN)/python bench/run.py
 
 # The surface sweep beside the solid sweep and the mesh route: bench/surface_vs_solid.md.
@@ -49,6 +49,10 @@ bench-surface: $(BIN)/.installed
 # Exact booleans of boxes against manifold3d's: bench/booleans.md and bench/booleans.png.
 bench-booleans: $(BIN)/.installed
 	MPLBACKEND=Agg $(BIN)/python bench/booleans.py
+
+# Hostile inputs that must stay fast and small: bench/hostile.md.
+bench-hostile: $(BIN)/.installed
+	$(BIN)/python bench/hostile.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis
