@@ -61,6 +61,33 @@ class Vector:
     pos: SourcePos
 
 
+class NumberVector(Vector):
+    """A vector of number literals, ``[1, -2.5, 3]``, read as one token.
+
+    Its ``values`` (exact, each a double's range) are known at once; its
+    ``items``, a :class:`Number` (or :class:`Negate` of one) per literal with
+    its position, are built from ``text`` only when something asks, such as
+    a message.  Big generated models are mostly such vectors.
+    """
+
+    __slots__ = ("values", "text", "_items")
+
+    def __init__(self, values: tuple, text: str, pos: SourcePos) -> None:
+        set_field = object.__setattr__
+        set_field(self, "values", values)
+        set_field(self, "text", text)
+        set_field(self, "pos", pos)
+        set_field(self, "_items", None)
+
+    @property
+    def items(self) -> tuple[Expr, ...]:  # type: ignore[override]
+        if self._items is None:
+            from reeb_scad.scad.parser import number_vector_items  # the parser reads literals
+
+            object.__setattr__(self, "_items", number_vector_items(self.text, self.pos))
+        return self._items
+
+
 @dataclass(frozen=True, slots=True, eq=False)
 class Range:
     """``[start : end]`` or ``[start : step : end]``."""
@@ -319,6 +346,7 @@ Expr = (
     | Undef
     | Variable
     | Vector
+    | NumberVector
     | Range
     | Negate
     | Plus

@@ -42,6 +42,7 @@ class Expressions:
             ast.Undef: lambda e, s: None,
             ast.Variable: self._variable,
             ast.Vector: self._vector,
+            ast.NumberVector: lambda e, s: e.values,
             ast.Range: self._range,
             ast.Negate: lambda e, s: v.negate(self.eval(e.operand, s), self._warner(e.pos)),
             ast.Plus: lambda e, s: self.eval(e.operand, s),
@@ -442,6 +443,8 @@ def unparse(expr) -> str:
         return f"{unparse(expr.target)}[{unparse(expr.index)}]"
     if kind is ast.Member:
         return f"{unparse(expr.target)}.{expr.name}"
+    if kind is ast.NumberVector:
+        kind = ast.Vector
     if kind is ast.Vector and all(type(i) not in _COMPREHENSIONS for i in expr.items):
         return "[" + ", ".join(unparse(i) for i in expr.items) + "]"
     if kind is ast.Range:

@@ -21,6 +21,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from reeb_scad.errors import InputFileError, ScadSyntaxError, SourcePos
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.scad import ast
+from reeb_scad.scad.literal_calls import Locator, decode_call_statement
 
 # Decimal exponents beyond this are settled without building huge integers:
 # larger literals overflow a double, smaller ones are zero.
@@ -73,6 +74,7 @@ def parse_number(text: str) -> int | Fraction | None:
 
 
 _UNREAD = object()
+_LEADING_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _CLOSED_STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
 _BLANKS = " \t\r\n"
 _DOUBLE_MAX = Fraction(1.7976931348623157e308)
@@ -119,13 +121,25 @@ class _Builder(Transformer):
     def __init__(self) -> None:
         super().__init__()
         self.file: str | None = None
+        self._vector_values: dict[str, tuple] = {}
+
+    def begin(self, file: str | None) -> None:
+        """Start a parse of ``file``: positions name it, and nothing read before is kept."""
+        self.file = file
+        self._vector_values = {}
 
     def _pos(self, token: Token) -> SourcePos:
         return SourcePos(self.file, token.line, token.column)
 
     @staticmethod
     def _statements(items) -> tuple[ast.Statement, ...]:
-        return tuple(i for i in items if i is not None and not isinstance(i, Token))
+        statements = []
+        for item in items:
+            if type(item) is _Run:
+                statements.extend(item)
+            elif item is not None and not isinstance(item, Token):
+                statements.append(item)
+        return tuple(statements)
 
     # -- statements ------------------------------------------------------------------
 
@@ -233,10 +247,16 @@ class _Builder(Transformer):
 
     def number(self, items):
         token = items[0]
-        return ast.Number(parse_number(str(token)), str(token), self._pos(token))
+        return self.literal_number(str(token), self._pos(token))
+
+    def literal_number(self, text: str, pos: SourcePos) -> ast.Number:
+        return ast.Number(parse_number(text), text, pos)
 
     def string(self, items):
-        return ast.String(_unescape(str(items[0])[1:-1]), self._pos(items[0]))
+        return self.literal_string(str(items[0]), self._pos(items[0]))
+
+    def literal_string(self, text: str, pos: SourcePos) -> ast.String:
+        return ast.String(_unescape(text[1:-1]), pos)
 
     def true(self, items):
         return ast.Bool(True, self._pos(items[0]))
@@ -251,49 +271,38 @@ class _Builder(Transformer):
         return ast.Variable(str(items[0]), self._pos(items[0]))
 
     def number_vector(self, items):
-        """A vector of number literals lexed as one token: its items, with their positions.
-
-        Linear in the token's length: line breaks are found once, and each
-        distinct literal is read once.
-        """
         token = items[0]
-        text = str(token)
-        breaks = [m.start() for m in re.finditer("\n", text)]
-        values, known = [], {}
-        file, line, column = self.file, token.line, token.column
-        add, number_node, position = values.append, ast.Number, SourcePos  # bound once: fast
-        at = 1  # each item's first character; the token is "[item, item, ...]"
-        for piece in text[1:-1].split(","):
-            start = at
-            at += len(piece) + 1
-            item = piece.lstrip(_BLANKS)
-            start += len(piece) - len(item)
-            minus = None
-            if item.startswith("-"):
-                minus = start
-                rest = item[1:]
-                item = rest.lstrip(_BLANKS)
-                start += 1 + len(rest) - len(item)
-            literal = item.rstrip(_BLANKS)
-            value = known.get(literal, _UNREAD)
-            if value is _UNREAD:
-                value = known[literal] = parse_number(literal)
-            if breaks:
-                pos = self._offset(token, breaks, start)
-            else:
-                pos = position(file, line, column + start)
-            number = number_node(value, literal, pos)
-            if minus is not None:
-                number = ast.Negate(number, self._offset(token, breaks, minus))
-            add(number)
-        return ast.Vector(tuple(values), self._pos(token))
+        return self.literal_vector(str(token), self._pos(token))
 
-    def _offset(self, token: Token, breaks: list[int], offset: int) -> SourcePos:
-        """The position of character ``offset`` of ``token`` (its line breaks at ``breaks``)."""
-        newlines = bisect.bisect_left(breaks, offset)
-        if not newlines:
-            return SourcePos(self.file, token.line, token.column + offset)
-        return SourcePos(self.file, token.line + newlines, offset - breaks[newlines - 1])
+    def literal_vector(self, text: str, pos: SourcePos) -> ast.Vector:
+        """A vector of number literals: its values now, its item nodes when asked.
+
+        Each distinct vector text is read once per parse.
+        """
+        values = self._vector_values.get(text)
+        if values is None:
+            values = self._vector_values[text] = number_vector_values(text)
+        if values is _OUT_OF_RANGE:  # the item that overflows is reported where it is
+            return ast.Vector(number_vector_items(text, pos), pos)
+        return ast.NumberVector(values, text, pos)
+
+    # -- literal call statements (one token each, or one for a run) --------------------
+
+    def call_chain(self, items):
+        token = items[0]
+        locate = Locator(self.file, token)
+        return decode_call_statement(str(token), 0, locate, self)[0]
+
+    def call_run(self, items):
+        token = items[0]
+        text, locate = str(token), Locator(self.file, token)
+        statements, at = [], 0
+        while at < len(text):
+            statement, at = decode_call_statement(text, at, locate, self)
+            statements.append(statement)
+            while at < len(text) and text[at] in _BLANKS:
+                at += 1
+        return _Run(statements)
 
     def vector(self, items):
         return ast.Vector(tuple(items[1:]), self._pos(items[0]))
@@ -333,6 +342,75 @@ class _Builder(Transformer):
     def lc_let(self, items):
         keyword, *arguments, body = items
         return ast.LetElement(tuple(arguments), body, self._pos(keyword))
+
+
+class _Run(list):
+    """The statements of one ``CALL_RUN`` token, spliced into the list they stand in."""
+
+    __slots__ = ()
+
+
+_OUT_OF_RANGE = ()  # number_vector_values of a vector with a literal beyond a double
+
+
+def number_vector_values(text: str) -> tuple:
+    """The exact values of a number-vector token ``[1, -2.5, 3]``.
+
+    Integers are ints and other values Fractions, as evaluating each literal
+    gives; :data:`_OUT_OF_RANGE` when a literal overflows a double.
+    """
+    values = []
+    for piece in text[1:-1].split(","):
+        literal = piece.strip(_BLANKS)
+        negative = literal.startswith("-")
+        if negative:
+            literal = literal[1:].lstrip(_BLANKS)
+        value = parse_number(literal)
+        if value is None:
+            return _OUT_OF_RANGE
+        if type(value) is not int and value.denominator == 1:
+            value = value.numerator
+        values.append(-value if negative else value)
+    return tuple(values)
+
+
+def number_vector_items(text: str, pos: SourcePos) -> tuple[ast.Expr, ...]:
+    """The item nodes of a number-vector token ``text`` that starts at ``pos``.
+
+    Linear in the token's length: line breaks are found once, and each
+    distinct literal is read once.
+    """
+    breaks = [m.start() for m in re.finditer("\n", text)]
+    values, known = [], {}
+    add, number_node = values.append, ast.Number  # bound once: fast
+
+    def where(offset: int) -> SourcePos:
+        newlines = bisect.bisect_left(breaks, offset)
+        if not newlines:
+            return SourcePos(pos.file, pos.line, pos.column + offset)
+        return SourcePos(pos.file, pos.line + newlines, offset - breaks[newlines - 1])
+
+    at = 1  # each item's first character; the token is "[item, item, ...]"
+    for piece in text[1:-1].split(","):
+        start = at
+        at += len(piece) + 1
+        item = piece.lstrip(_BLANKS)
+        start += len(piece) - len(item)
+        minus = None
+        if item.startswith("-"):
+            minus = start
+            rest = item[1:]
+            item = rest.lstrip(_BLANKS)
+            start += 1 + len(rest) - len(item)
+        literal = item.rstrip(_BLANKS)
+        value = known.get(literal, _UNREAD)
+        if value is _UNREAD:
+            value = known[literal] = parse_number(literal)
+        number = number_node(value, literal, where(start))
+        if minus is not None:
+            number = ast.Negate(number, where(minus))
+        add(number)
+    return tuple(values)
 
 
 def _body(child) -> tuple[ast.Statement, ...]:
@@ -429,11 +507,13 @@ def parse_program(text: str, file: str | None = None) -> ast.Program:
     """Parse OpenSCAD source into a :class:`~reeb_scad.scad.ast.Program`."""
     lark, builder = _parser()
     with _lock, paused_gc():  # the syntax tree is acyclic: collections only slow it
-        builder.file = file
+        builder.begin(file)
         try:
             return lark.parse(text)
         except UnexpectedInput as exc:
             raise _syntax_error(exc, text, file) from None
+        finally:
+            builder.begin(None)
 
 
 _TOKEN_NAMES = {
@@ -475,7 +555,10 @@ def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> ScadSynt
         return ScadSyntaxError(f"syntax error: unexpected {shown}", pos)
     assert isinstance(exc, UnexpectedToken)
     token = exc.token
-    message = f"syntax error: unexpected '{token}'"
+    shown = str(token)
+    if token.type in ("CALL_CHAIN", "CALL_RUN"):  # a statement's first token is its name
+        shown = _LEADING_NAME.match(shown).group()
+    message = f"syntax error: unexpected '{shown}'"
     expected = sorted(_TOKEN_NAMES.get(t, f"'{t}'") for t in exc.expected if t in _TOKEN_NAMES)
     if expected and len(expected) <= 4:
         message += f" (expected {' or '.join(expected)})"
