@@ -11,10 +11,61 @@ from reeb_scad.readwrite.writer import Writer
 
 
 def to_json(graph: nx.MultiDiGraph) -> str:
-    """``{"directed": true, "multigraph": true, "graph": ..., "nodes": [...], "edges": [...]}``."""
+    """``{"directed": true, "multigraph": true, "graph": ..., "nodes": [...], "edges": [...]}``.
+
+    One line per node, edge and warning, each written by the C encoder: a
+    graph of 10^5 nodes is written in about a second, where ``indent``
+    (Python's encoder) takes several.
+
+    Examples
+    --------
+    >>> import networkx as nx
+    >>> graph = nx.MultiDiGraph(axis="z")
+    >>> graph.add_edge(0, 1)
+    0
+    >>> print(to_json(graph))
+    {
+     "directed": true,
+     "multigraph": true,
+     "graph": {
+      "axis": "z"
+     },
+     "nodes": [
+      {"id": 0},
+      {"id": 1}
+     ],
+     "edges": [
+      {"source": 0, "target": 1, "key": 0}
+     ]
+    }
+    <BLANKLINE>
+    """
     data = nx.node_link_data(graph, edges="edges")
-    data["graph"] = {key: _plain(value) for key, value in data["graph"].items()}
-    return json.dumps(data, indent=1) + "\n"
+    encode = json.JSONEncoder(separators=(", ", ": ")).encode
+    graph_lines = []
+    for key, value in data["graph"].items():
+        value = _plain(value)
+        if isinstance(value, list) and value:
+            shown = "[\n   " + ",\n   ".join(map(encode, value)) + "\n  ]"
+        else:
+            shown = encode(value)
+        graph_lines.append(f"  {encode(key)}: {shown}")
+    parts = [
+        "{",
+        f' "directed": {encode(data["directed"])},',
+        f' "multigraph": {encode(data["multigraph"])},',
+        ' "graph": {' + ("\n" + ",\n".join(graph_lines) + "\n }," if graph_lines else "},"),
+        _list("nodes", data["nodes"], encode) + ",",
+        _list("edges", data["edges"], encode),
+        "}",
+    ]
+    return "\n".join(parts) + "\n"
+
+
+def _list(name: str, items: list, encode) -> str:
+    if not items:
+        return f' "{name}": []'
+    return f' "{name}": [\n  ' + ",\n  ".join(map(encode, items)) + "\n ]"
 
 
 def _plain(value):
