@@ -397,12 +397,12 @@ def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> i
 
 def _report(warnings, strict: bool) -> bool:
     """Print warnings (as errors with --strict); False when they stop the run."""
-    shown = [w.as_error() if strict else str(w) for w in warnings]
-    for line in shown[:MAX_WARNINGS]:
-        print(line, file=sys.stderr)
-    if len(shown) > MAX_WARNINGS:
-        print(f"reeb-scad: ... and {len(shown) - MAX_WARNINGS} more", file=sys.stderr)
-    return not (strict and shown)
+    warnings = list(warnings)
+    for warning in warnings[:MAX_WARNINGS]:  # only what is shown is formatted
+        print(warning.as_error() if strict else str(warning), file=sys.stderr)
+    if len(warnings) > MAX_WARNINGS:
+        print(f"reeb-scad: ... and {len(warnings) - MAX_WARNINGS} more", file=sys.stderr)
+    return not (strict and warnings)
 
 
 def _version() -> str:

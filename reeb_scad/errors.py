@@ -30,9 +30,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True, unsafe_hash=True)
 class SourcePos:
-    """A 1-based line and column in a named file (``file`` may be ``None``)."""
+    """A 1-based line and column in a named file (``file`` may be ``None``).
+
+    Equal and hashed by value, and never changed once made; not a frozen
+    dataclass only because those cost three times as much to build, and a
+    parse of a large model builds millions.
+    """
 
     file: str | None
     line: int

@@ -29,12 +29,14 @@ IDENTITY: Matrix = ((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1))
 UNIONS = frozenset({"group", "union", "color", "render"})
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Node:
     """One node: a name, its resolved parameters in OpenSCAD's order, and children.
 
     ``modifier`` is ``"#"`` or ``"%"`` where the statement carried one (``*``
     drops the statement and ``!`` selects it as the root, so neither stays).
+    Nodes are never changed once made (not frozen only because frozen
+    dataclasses cost three times as much to build).
     """
 
     name: str

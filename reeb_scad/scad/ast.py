@@ -11,6 +11,10 @@ Statements are :class:`ModuleCall` (any module instantiation: ``cube``,
 Expressions are literals, :class:`Variable`, :class:`Vector` (whose items may
 be list comprehensions), :class:`Range`, operators, calls, indexing, member
 access, ``let``/``assert``/``echo`` expressions and function literals.
+
+Nothing changes a node once the parser has made it.  The classes are not
+frozen dataclasses all the same: those cost three times as much to build,
+and a large generated model is millions of nodes.
 """
 
 from __future__ import annotations
@@ -23,37 +27,37 @@ from reeb_scad.errors import SourcePos
 # -- expressions -------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Number:
     value: Fraction | None  # None: the literal is outside the range of a double
     text: str
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class String:
     value: str
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Bool:
     value: bool
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Undef:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Variable:
     name: str
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Vector:
     """``[a, b, ...]``: items are expressions or list-comprehension elements."""
 
@@ -73,22 +77,21 @@ class NumberVector(Vector):
     __slots__ = ("values", "text", "_items")
 
     def __init__(self, values: tuple, text: str, pos: SourcePos) -> None:
-        set_field = object.__setattr__
-        set_field(self, "values", values)
-        set_field(self, "text", text)
-        set_field(self, "pos", pos)
-        set_field(self, "_items", None)
+        self.values = values
+        self.text = text
+        self.pos = pos
+        self._items = None
 
     @property
     def items(self) -> tuple[Expr, ...]:  # type: ignore[override]
         if self._items is None:
             from reeb_scad.scad.parser import number_vector_items  # the parser reads literals
 
-            object.__setattr__(self, "_items", number_vector_items(self.text, self.pos))
+            self._items = number_vector_items(self.text, self.pos)
         return self._items
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Range:
     """``[start : end]`` or ``[start : step : end]``."""
 
@@ -98,25 +101,25 @@ class Range:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Negate:
     operand: Expr
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Plus:
     operand: Expr
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Not:
     operand: Expr
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Binary:
     """``left op right``; ``op`` as written (``+``, ``==``, ``&&``, ``^``, ...)."""
 
@@ -126,7 +129,7 @@ class Binary:
     pos: SourcePos  # the operator's
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Ternary:
     condition: Expr
     then: Expr
@@ -134,7 +137,7 @@ class Ternary:
     pos: SourcePos  # the '?'
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class FunctionCall:
     """``callee(arguments)``: the callee is any expression (usually a name)."""
 
@@ -143,14 +146,14 @@ class FunctionCall:
     pos: SourcePos  # the '('
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Index:
     target: Expr
     index: Expr
     pos: SourcePos  # the '['
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Member:
     """``target.name`` (``v.x``, ``v.y``, ``v.z``)."""
 
@@ -159,7 +162,7 @@ class Member:
     pos: SourcePos  # the '.'
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Let:
     """``let (assignments) body``."""
 
@@ -168,7 +171,7 @@ class Let:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Assert:
     """``assert (arguments) body``; the body may be absent."""
 
@@ -177,7 +180,7 @@ class Assert:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Echo:
     """``echo (arguments) body``; the body may be absent."""
 
@@ -186,7 +189,7 @@ class Echo:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class FunctionLiteral:
     """``function (parameters) body``."""
 
@@ -198,7 +201,7 @@ class FunctionLiteral:
 # -- list comprehensions (elements of a vector) ----------------------------------------
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ForElement:
     """``for (i = ..., j = ...) body``."""
 
@@ -207,7 +210,7 @@ class ForElement:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ForCElement:
     """``for (init; condition; update) body``, the C-style loop."""
 
@@ -218,7 +221,7 @@ class ForCElement:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class IfElement:
     """``if (condition) then`` or ``if (condition) then else otherwise``."""
 
@@ -228,13 +231,13 @@ class IfElement:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class EachElement:
     body: Expr | Comprehension
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class LetElement:
     arguments: tuple[Argument, ...]
     body: Comprehension
@@ -244,14 +247,14 @@ class LetElement:
 # -- arguments and parameters ------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Argument:
     name: str | None  # None for a positional argument
     value: Expr
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Parameter:
     name: str
     default: Expr | None
@@ -261,7 +264,7 @@ class Parameter:
 # -- statements ------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ModuleCall:
     """A module instantiation such as ``translate([1, 0, 0]) cube(2);``.
 
@@ -275,7 +278,7 @@ class ModuleCall:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Modifier:
     """``!`` (root), ``#`` (highlight), ``%`` (background) or ``*`` (disable)."""
 
@@ -284,7 +287,7 @@ class Modifier:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class IfElse:
     condition: Expr
     then: tuple[Statement, ...]
@@ -292,7 +295,7 @@ class IfElse:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Block:
     """``{ ... }``: groups statements; it makes no scope of its own."""
 
@@ -300,14 +303,14 @@ class Block:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Assignment:
     name: str
     value: Expr
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class ModuleDef:
     name: str
     parameters: tuple[Parameter, ...]
@@ -315,7 +318,7 @@ class ModuleDef:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class FunctionDef:
     name: str
     parameters: tuple[Parameter, ...]
@@ -323,7 +326,7 @@ class FunctionDef:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Include:
     """``include <path>``: the file's text stands in place of the statement."""
 
@@ -331,7 +334,7 @@ class Include:
     pos: SourcePos
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Use:
     """``use <path>``: the file's modules and functions become visible."""
 
@@ -367,7 +370,7 @@ Statement = (
 )
 
 
-@dataclass(frozen=True, slots=True, eq=False)
+@dataclass(slots=True, eq=False)
 class Program:
     body: tuple[Statement, ...]
     file: str | None

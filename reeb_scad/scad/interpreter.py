@@ -57,6 +57,14 @@ class Plan:
     instantiations: tuple[ast.Statement, ...]
 
 
+def _only_calls(statements) -> bool:
+    """Are these statements all module calls (the children of most calls are one)?"""
+    for statement in statements:  # noqa: SIM110 - a loop: all() of a generator is slower
+        if type(statement) is not ast.ModuleCall:
+            return False
+    return True
+
+
 class Interpreter(Expressions):
     """Evaluate programs; collects warnings and ``echo`` lines as it goes.
 
@@ -106,6 +114,8 @@ class Interpreter(Expressions):
 
     def body(self, statements, scope: Scope, overrides=()) -> list[Node]:
         """Run a scope's statements in ``scope``; the nodes its instantiations made."""
+        if not overrides and _only_calls(statements):  # nothing to define or assign first
+            return self.instantiate_all(statements, scope)
         plan = self.prepare(statements, scope, overrides)
         return self.instantiate_all(plan.instantiations, scope)
 
@@ -136,6 +146,8 @@ class Interpreter(Expressions):
         return nodes
 
     def plan(self, statements, overrides=()) -> Plan:
+        if not overrides and _only_calls(statements):
+            return Plan((), (), (), (), tuple(statements))
         key = id(statements)
         cached = self._plans.get(key)
         if cached is not None and cached[0] is statements and not overrides:

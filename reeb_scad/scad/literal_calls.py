@@ -21,18 +21,20 @@ from reeb_scad.errors import SourcePos
 from reeb_scad.scad import ast
 
 _BLANKS = "[ \t\r\n]*"
-_HEAD = re.compile(rf"([A-Za-z_][A-Za-z0-9_]*){_BLANKS}\({_BLANKS}")
 _NUMBER = r"(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
-_ARGUMENT = re.compile(
-    rf"(?:(\$?[A-Za-z_][A-Za-z0-9_]*){_BLANKS}={_BLANKS})?"  # 1: the name of a named argument
-    rf"(?:(-){_BLANKS})?"  # 2: a minus sign
-    rf"(?:({_NUMBER})"  # 3: a number
-    rf"|(\[[^\]]*\])"  # 4: a number vector
-    r'|("[^"]*")'  # 5: a string
-    r"|(true|false|undef))"  # 6: a keyword
-    rf"{_BLANKS}([,)]){_BLANKS}"  # 7: what follows
+# The pieces of a checked token, in order: a call's name and "(", an argument and
+# the "," after it, a ")", a ";".  The last group that matches names the piece.
+_PIECES = re.compile(
+    rf"(?P<head>[A-Za-z_][A-Za-z0-9_]*){_BLANKS}\({_BLANKS}"
+    rf"|(?:(?P<name>\$?[A-Za-z_][A-Za-z0-9_]*){_BLANKS}={_BLANKS})?"
+    rf"(?:(?P<minus>-){_BLANKS})?"
+    rf"(?:(?P<number>{_NUMBER})"
+    rf"|(?P<vector>\[[^\]]*\])"
+    r'|(?P<string>"[^"]*")'
+    rf"|(?P<keyword>true|false|undef)){_BLANKS},?{_BLANKS}"
+    rf"|(?P<close>\)){_BLANKS}"
+    rf"|(?P<end>;){_BLANKS}"
 )
-_CLOSE = re.compile(rf"\){_BLANKS}")
 
 
 class Reader(Protocol):
@@ -45,76 +47,58 @@ class Reader(Protocol):
     def literal_string(self, text: str, pos: SourcePos) -> ast.String: ...
 
 
-class Locator:
-    """Positions of offsets in a token's text, asked for in increasing order.
+def decode_statements(
+    token: Token, file: str | None, reader: Reader
+) -> list[ast.ModuleCall]:
+    """The statements of a ``CALL_CHAIN`` or ``CALL_RUN`` token, in order."""
+    text = str(token)
+    breaks = [m.start() for m in re.finditer("\n", text)]
+    breaks.append(len(text))  # a sentinel: no line break is past the end
+    line, line_start, next_break, k = token.line, 1 - token.column, breaks[0], 0
 
-    Line breaks are counted once as the offsets advance, so a token of 10^4
-    statements is located in one pass.
-    """
+    def where(offset: int) -> SourcePos:  # offsets come in increasing order
+        nonlocal line, line_start, next_break, k
+        while next_break < offset:
+            line, line_start = line + 1, next_break + 1
+            k += 1
+            next_break = breaks[k]
+        return SourcePos(file, line, offset - line_start + 1)
 
-    __slots__ = ("file", "text", "line", "line_start", "scanned")
-
-    def __init__(self, file: str | None, token: Token) -> None:
-        self.file = file
-        self.text = str(token)
-        self.line = token.line
-        self.line_start = 1 - token.column  # column = offset - line_start + 1 ... on line one
-        self.scanned = 0
-
-    def __call__(self, offset: int) -> SourcePos:
-        if offset > self.scanned:
-            breaks = self.text.count("\n", self.scanned, offset)
-            if breaks:
-                self.line += breaks
-                self.line_start = self.text.rindex("\n", self.scanned, offset) + 1
-            self.scanned = offset
-        return SourcePos(self.file, self.line, offset - self.line_start + 1)
-
-
-def decode_call_statement(
-    text: str, at: int, locate: Locator, reader: Reader
-) -> tuple[ast.ModuleCall, int]:
-    """The statement of ``text`` that starts at offset ``at``, and the offset after its ``;``."""
-    calls = []
-    while text[at] != ";":
-        head = _HEAD.match(text, at)
-        name, name_pos = head.group(1), locate(at)
-        at = head.end()
-        arguments = []
-        if text[at] == ")":
-            at = _CLOSE.match(text, at).end()
+    statements: list[ast.ModuleCall] = []
+    calls: list[tuple[str, list, SourcePos]] = []
+    module_call, argument_node = ast.ModuleCall, ast.Argument
+    for piece in _PIECES.finditer(text):
+        kind = piece.lastgroup
+        if kind == "head":
+            calls.append((piece.group("head"), [], where(piece.start())))
+        elif kind == "close":
+            continue
+        elif kind == "end":
+            statement = None
+            for name, arguments, pos in reversed(calls):
+                children = () if statement is None else (statement,)
+                statement = module_call(name, tuple(arguments), children, pos)
+            statements.append(statement)
+            calls = []
         else:
-            while True:
-                argument = _ARGUMENT.match(text, at)
-                arguments.append(_argument(argument, locate, reader))
-                at = argument.end()
-                if argument.group(7) == ")":
-                    break
-        calls.append((name, tuple(arguments), name_pos))
-    statement = None
-    for name, arguments, pos in reversed(calls):
-        statement = ast.ModuleCall(name, arguments, () if statement is None else (statement,), pos)
-    return statement, at + 1
-
-
-def _argument(match: re.Match, locate: Locator, reader: Reader) -> ast.Argument:
-    name = match.group(1)
-    name_pos = locate(match.start()) if name is not None else None
-    minus_pos = locate(match.start(2)) if match.group(2) is not None else None
-    if match.group(3) is not None:
-        value = reader.literal_number(match.group(3), locate(match.start(3)))
-    elif match.group(4) is not None:
-        value = reader.literal_vector(match.group(4), locate(match.start(4)))
-    elif match.group(5) is not None:
-        value = reader.literal_string(match.group(5), locate(match.start(5)))
-    else:
-        keyword, pos = match.group(6), locate(match.start(6))
-        if keyword == "undef":
-            value = ast.Undef(pos)
-        else:
-            value = ast.Bool(keyword == "true", pos)
-    if minus_pos is not None:
-        value = ast.Negate(value, minus_pos)
-    if name is None:
-        return ast.Argument(None, value, value.pos)
-    return ast.Argument(name, value, name_pos)
+            name = piece.group("name")
+            name_pos = where(piece.start()) if name is not None else None
+            minus_pos = where(piece.start("minus")) if piece.group("minus") else None
+            literal, pos = piece.group(kind), where(piece.start(kind))
+            if kind == "number":
+                value = reader.literal_number(literal, pos)
+            elif kind == "vector":
+                value = reader.literal_vector(literal, pos)
+            elif kind == "string":
+                value = reader.literal_string(literal, pos)
+            elif literal == "undef":
+                value = ast.Undef(pos)
+            else:
+                value = ast.Bool(literal == "true", pos)
+            if minus_pos is not None:
+                value = ast.Negate(value, minus_pos)
+            if name is None:
+                calls[-1][1].append(argument_node(None, value, value.pos))
+            else:
+                calls[-1][1].append(argument_node(name, value, name_pos))
+    return statements

@@ -21,7 +21,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from reeb_scad.errors import InputFileError, ScadSyntaxError, SourcePos
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.scad import ast
-from reeb_scad.scad.literal_calls import Locator, decode_call_statement
+from reeb_scad.scad.literal_calls import decode_statements
 
 # Decimal exponents beyond this are settled without building huge integers:
 # larger literals overflow a double, smaller ones are zero.
@@ -289,20 +289,11 @@ class _Builder(Transformer):
     # -- literal call statements (one token each, or one for a run) --------------------
 
     def call_chain(self, items):
-        token = items[0]
-        locate = Locator(self.file, token)
-        return decode_call_statement(str(token), 0, locate, self)[0]
+        (statement,) = decode_statements(items[0], self.file, self)
+        return statement
 
     def call_run(self, items):
-        token = items[0]
-        text, locate = str(token), Locator(self.file, token)
-        statements, at = [], 0
-        while at < len(text):
-            statement, at = decode_call_statement(text, at, locate, self)
-            statements.append(statement)
-            while at < len(text) and text[at] in _BLANKS:
-                at += 1
-        return _Run(statements)
+        return _Run(decode_statements(items[0], self.file, self))
 
     def vector(self, items):
         return ast.Vector(tuple(items[1:]), self._pos(items[0]))
