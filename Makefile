@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools figures bench bench-surface bench-booleans bench-hostile clean
+.PHONY: demo test lint tools figures bench bench-surface bench-booleans bench-hostile bench-frontend clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -39,7 +39,7 @@ $(BIN)/.bench: $(BIN)/.installed
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $@
 
-bench: $(BIN)/.bench bench-surface bench-booleans bench-hostile
+bench: $(BIN)/.bench bench-surface bench-booleans bench-hostile bench-frontend
 	MPLBACKEND=Agg $(BIN)/python bench/run.py
 
 # The surface sweep beside the solid sweep and the mesh route: bench/surface_vs_solid.md.
@@ -53,6 +53,10 @@ bench-booleans: $(BIN)/.installed
 # Hostile inputs that must stay fast and small: bench/hostile.md.
 bench-hostile: $(BIN)/.installed
 	$(BIN)/python bench/hostile.py
+
+# Parse, evaluate and the whole CLI against `openscad -o out.csg`: bench/frontend.md.
+bench-frontend: $(BIN)/.installed tools
+	$(BIN)/python bench/frontend.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .hypothesis
