@@ -41,6 +41,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import cached_property
 
 import numpy as np
 
@@ -158,11 +159,27 @@ class Affine:
             upper.append(two if f > 0 else one)
         return (*lower, *upper)
 
+    @cached_property
+    def unit(self) -> bool:
+        """Is this a translation (no turn, flip or scale)?"""
+        return self.axis == (0, 1, 2) and all(f == 1 and type(f) is int for f in self.factor)
+
+    @staticmethod
+    def translation(shift: tuple) -> Affine:
+        """The translation by ``shift``, known to be one."""
+        moved = Affine((0, 1, 2), (1, 1, 1), shift)
+        moved.__dict__["unit"] = True  # what the cached property would find
+        return moved
+
     def cube(self, lower: tuple, size: tuple) -> tuple:
         """The image of the box at ``lower`` with ``size``: the far corner is the near plus size.
 
         (So that a translated cube's corners are summed as OpenSCAD sums them.)
         """
+        if self.unit:
+            sx, sy, sz = self.shift
+            x, y, z = _plus(lower[0], sx), _plus(lower[1], sy), _plus(lower[2], sz)
+            return (x, y, z, _plus(x, size[0]), _plus(y, size[1]), _plus(z, size[2]))
         near, far = [], []
         for f, a, s in zip(self.factor, self.axis, self.shift):
             one = _plus(_times(f, lower[a]), s)
@@ -271,18 +288,26 @@ class _Builder:
 
     def _transform(self, node: Node, affine: Affine):
         m = node.param("m")
+        (a0, a1, a2, x), (b0, b1, b2, y), (c0, c1, c2, z), last = m
         if (
-            m[0][:3] == (1, 0, 0)
-            and m[1][:3] == (0, 1, 0)
-            and m[2][:3] == (0, 0, 1)
-            and m[3] == (0, 0, 0, 1)
-            and _finite(m[0][3], m[1][3], m[2][3])
+            a0 == b1 == c2 == 1
+            and a1 == a2 == b0 == b2 == c0 == c1 == 0
+            and last == (0, 0, 0, 1)
+            and _finite(x, y, z)
         ):  # a translation, the common case
-            shift = tuple(
+            if affine.unit:
+                sx, sy, sz = affine.shift
+                moved = Affine.translation((_plus(x, sx), _plus(y, sy), _plus(z, sz)))
+            else:
+                shift = tuple(
                     _plus(_times(f, m[a][3]), s)
                     for f, a, s in zip(affine.factor, affine.axis, affine.shift)
                 )
-            return self._many("union", node, Affine(affine.axis, affine.factor, shift))
+                moved = Affine(affine.axis, affine.factor, shift)
+            children = node.children
+            if len(children) == 1 and children[0].name == "cube" and not children[0].modifier:
+                return self._cube(children[0], moved)  # translate(...) cube(...): no union
+            return self._many("union", node, moved)
         if not all(_finite(*row) for row in m):
             self.warnings.append(
                 Diagnostic(
@@ -310,17 +335,21 @@ class _Builder:
         return self._many("union", node, affine.then(local))
 
     def _cube(self, node: Node, affine: Affine):
-        size = node.param("size")
-        if not all(is_number(s) for s in size):
+        params = node.params
+        if len(params) == 2 and params[0][0] == "size" and params[1][0] == "center":
+            size, center = params[0][1], params[1][1]  # as the interpreter makes them
+        else:
+            size, center = node.param("size"), node.param("center")
+        if not (is_number(size[0]) and is_number(size[1]) and is_number(size[2])):
             raise BadValueError(f"cube(size = {show(size)}) is not a size", node.pos)
-        if any(s <= 0 for s in size):
+        if size[0] <= 0 or size[1] <= 0 or size[2] <= 0:
             self.warnings.append(
                 Diagnostic(
                     f"cube(size={show(tuple(size))}) has no volume and adds no geometry", node.pos
                 )
             )
             return ("empty",)
-        lower = tuple(divide(-s, 2) for s in size) if node.param("center") else (0, 0, 0)
+        lower = tuple(divide(-s, 2) for s in size) if center else (0, 0, 0)
         return self._add(affine.cube(lower, size), node.pos)
 
     def _add(self, corners: tuple, source: SourcePos | None):

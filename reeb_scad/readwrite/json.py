@@ -46,7 +46,7 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     for key, value in data["graph"].items():
         value = _plain(value)
         if isinstance(value, list) and value:
-            shown = "[\n   " + ",\n   ".join(map(encode, value)) + "\n  ]"
+            shown = "[\n" + _one_per_line(value, encode, "   ") + "\n  ]"
         else:
             shown = encode(value)
         graph_lines.append(f"  {encode(key)}: {shown}")
@@ -65,7 +65,28 @@ def to_json(graph: nx.MultiDiGraph) -> str:
 def _list(name: str, items: list, encode) -> str:
     if not items:
         return f' "{name}": []'
-    return f' "{name}": [\n  ' + ",\n  ".join(map(encode, items)) + "\n ]"
+    return f' "{name}": [\n' + _one_per_line(items, encode, "  ") + "\n ]"
+
+
+# Between two items of a list of objects, or of strings, as the encoder writes them.
+_BETWEEN = {dict: ("}, {", "},\n{"), str: ('", "', '",\n"')}
+
+
+def _one_per_line(items: list, encode, indent: str) -> str:
+    """The items encoded one per line, each after ``indent``.
+
+    A list of objects (or of strings) is encoded at once, which is twice as
+    fast as item by item, and broken at the separators between items; that
+    is done only when the separator occurs exactly once between each two
+    items and nowhere else (not inside a string, not in a nested object).
+    """
+    kinds = {type(item) for item in items}
+    if len(kinds) == 1 and (kind := kinds.pop()) in _BETWEEN:
+        between, broken = _BETWEEN[kind]
+        text = encode(items)[1:-1]
+        if text.count(between) == len(items) - 1:
+            return indent + text.replace(between, broken.replace("\n", "\n" + indent))
+    return indent + f",\n{indent}".join(map(encode, items))
 
 
 def _plain(value):

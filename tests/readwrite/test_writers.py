@@ -28,6 +28,26 @@ def test_json_round_trip(graph):
     assert back.number_of_edges(1, 2) == 4  # parallel arcs survive
 
 
+@pytest.mark.parametrize(
+    "strings",
+    [["a", "b"], ['a", "b', "c"], ['x\\", "', "y"], ["}, {", "é\n"], []],
+)
+def test_json_keeps_any_attribute_one_item_per_line(strings):
+    """Lists are broken into lines at the separators between items, never inside a value."""
+    g = nx.MultiDiGraph(warnings=strings, mixed=[1, "a", [2]])
+    g.add_node(0, kind="}, {", text='", "', nested={"a": {"b": 1}})
+    g.add_node(1, kind="max")
+    g.add_edge(0, 1, label='}, {"x": 1')
+    g.add_edge(0, 1)
+    text = to_json(g)
+    back = from_json(text)
+    assert back.graph == g.graph
+    _same(g, back)
+    assert list(back.edges(data=True)) == list(g.edges(data=True))
+    nodes = text.split('"nodes": [\n', 1)[1].split("\n ]", 1)[0].split("\n")
+    assert len(nodes) == 2 and nodes[1] == '  {"kind": "max", "id": 1}'
+
+
 def test_graphml_round_trip(graph):
     back = nx.read_graphml(io.BytesIO(to_graphml(graph)), node_type=int, force_multigraph=True)
     assert back.is_directed() and back.is_multigraph()
