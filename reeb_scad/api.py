@@ -11,8 +11,8 @@ import numpy as np
 from reeb_scad import methods
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.model import Model, as_boxes
-from reeb_scad.scad import evaluate, evaluate_tree, parse_program
-from reeb_scad.scad.evaluate import Evaluation
+from reeb_scad.scad import evaluate_tree, parse_program
+from reeb_scad.scad.evaluate import Evaluation, model_of
 from reeb_scad.scad.parser import read_source
 
 __all__ = ["load", "load_tree", "mesh_reeb_graph", "parse", "parse_tree", "reeb_graph"]
@@ -57,7 +57,8 @@ def parse(
     >>> bool(model.boxes[0, 1, 0] == model.boxes[1, 0, 0])   # 0.1 + 0.2 is exactly 0.3
     True
     """
-    return evaluate(parse_program(text, filename), defines, on_echo=on_echo)
+    # The syntax tree is gone once evaluated: the boxes are found without it.
+    return model_of(parse_tree(text, filename, defines=defines, on_echo=on_echo), filename)
 
 
 def parse_tree(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import os
 import sys
 import threading
@@ -302,6 +303,9 @@ def _run(args: argparse.Namespace) -> int:
         return 0
     with _stage("evaluating the program"):
         model = api.parse(text, name, **options)
+    del text
+    if args.csg is None and args.method != "mesh" and not args.compare:
+        model = dataclasses.replace(model, tree=None)  # only --csg and meshing read the tree
     if not _report(model.warnings, args.strict):
         return 1
     if args.compare:

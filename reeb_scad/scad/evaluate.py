@@ -61,13 +61,19 @@ def evaluate_tree(
 
 def evaluate(program: ast.Program, defines: Iterable[str] = (), **options) -> Model:
     """Evaluate a program to the :class:`~reeb_scad.model.Model` of its boxes."""
-    evaluation = evaluate_tree(program, defines, **options)
-    found = _deep(lambda: tree_boxes(evaluation.tree), program.file)
-    boxes, sources = found.array(program.file)
+    return model_of(evaluate_tree(program, defines, **options), program.file)
+
+
+def model_of(evaluation: Evaluation, file: str | None) -> Model:
+    """The :class:`~reeb_scad.model.Model` of an evaluated program's boxes.
+
+    Apart from :func:`evaluate` so that a caller done with the syntax tree
+    can let it go first (for 10^6 statements, a gigabyte).
+    """
+    found = _deep(lambda: tree_boxes(evaluation.tree), file)
+    boxes, sources = found.array(file)
     warnings = evaluation.warnings + tuple(found.warnings)
-    return Model(
-        boxes, sources, warnings, program.file, tree=evaluation.tree, echoes=evaluation.echoes
-    )
+    return Model(boxes, sources, warnings, file, tree=evaluation.tree, echoes=evaluation.echoes)
 
 
 def _define(text: str) -> ast.Assignment:

@@ -11,6 +11,7 @@ elimination does, so deep recursion of that kind never grows the stack.
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Callable, Iterator
 
 from reeb_scad import values as v
@@ -105,6 +106,10 @@ class Expressions:
             return v.truthy(self.eval(expr.left, scope)) or v.truthy(self.eval(expr.right, scope))
         a = self.eval(expr.left, scope)
         b = self.eval(expr.right, scope)
+        if type(a) is int and type(b) is int:  # exact, and what v's functions give, at once
+            at_once = _INTEGER_OPERATORS.get(op)
+            if at_once is not None:
+                return at_once(a, b)
         if op == "==":
             return v.equal(a, b)
         if op == "!=":
@@ -407,6 +412,20 @@ _ARITHMETIC = {
     "/": v.divide,
     "%": v.modulo,
     "^": v.power,
+}
+
+
+#: Operators whose value on two ints is Python's (not %, whose sign is C's, nor / or ^).
+_INTEGER_OPERATORS = {
+    "+": operator.add,
+    "-": operator.sub,
+    "*": operator.mul,
+    "<": operator.lt,
+    "<=": operator.le,
+    ">": operator.gt,
+    ">=": operator.ge,
+    "==": operator.eq,
+    "!=": operator.ne,
 }
 
 
