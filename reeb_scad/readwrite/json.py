@@ -42,38 +42,31 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     """
     data = nx.node_link_data(graph, edges="edges")
     encode = json.JSONEncoder(separators=(", ", ": ")).encode
-    graph_lines = []
-    for key, value in data["graph"].items():
+    out = ["{\n", ' "directed": ', encode(data["directed"]), ",\n"]
+    out += [' "multigraph": ', encode(data["multigraph"]), ",\n", ' "graph": {']
+    for n, (key, value) in enumerate(data["graph"].items()):
+        out += [",\n" if n else "\n", "  ", encode(key), ": "]
         value = _plain(value)
         if isinstance(value, list) and value:
-            shown = "[\n" + _one_per_line(value, encode, "   ") + "\n  ]"
+            out += ["[\n", *_one_per_line(value, encode, "   "), "\n  ]"]
         else:
-            shown = encode(value)
-        graph_lines.append(f"  {encode(key)}: {shown}")
-    parts = [
-        "{",
-        f' "directed": {encode(data["directed"])},',
-        f' "multigraph": {encode(data["multigraph"])},',
-        ' "graph": {' + ("\n" + ",\n".join(graph_lines) + "\n }," if graph_lines else "},"),
-        _list("nodes", data["nodes"], encode) + ",",
-        _list("edges", data["edges"], encode),
-        "}",
-    ]
-    return "\n".join(parts) + "\n"
-
-
-def _list(name: str, items: list, encode) -> str:
-    if not items:
-        return f' "{name}": []'
-    return f' "{name}": [\n' + _one_per_line(items, encode, "  ") + "\n ]"
+            out.append(encode(value))
+    out.append("\n }," if data["graph"] else "},")
+    for name, end in (("nodes", ","), ("edges", "\n")):
+        items = data[name]
+        out += ["\n", f' "{name}": [']
+        out += ["\n", *_one_per_line(items, encode, "  "), "\n ]", end] if items else ["]", end]
+    out.append("}\n")
+    # Joined once: for 10^6 warnings each copy of the text is 400 MB.
+    return "".join(out)
 
 
 # Between two items of a list of objects, or of strings, as the encoder writes them.
 _BETWEEN = {dict: ("}, {", "},\n{"), str: ('", "', '",\n"')}
 
 
-def _one_per_line(items: list, encode, indent: str) -> str:
-    """The items encoded one per line, each after ``indent``.
+def _one_per_line(items: list, encode, indent: str) -> list[str]:
+    """The items encoded one per line, each after ``indent``, as pieces to join.
 
     A list of objects (or of strings) is encoded at once, which is twice as
     fast as item by item, and broken at the separators between items; that
@@ -83,16 +76,20 @@ def _one_per_line(items: list, encode, indent: str) -> str:
     kinds = {type(item) for item in items}
     if len(kinds) == 1 and (kind := kinds.pop()) in _BETWEEN:
         between, broken = _BETWEEN[kind]
-        text = encode(items)[1:-1]
+        text = encode(items)
         if text.count(between) == len(items) - 1:
-            return indent + text.replace(between, broken.replace("\n", "\n" + indent))
-    return indent + f",\n{indent}".join(map(encode, items))
+            text = text.replace(between, broken.replace("\n", "\n" + indent))
+            return [indent, text[1:-1]]
+    return [indent, f",\n{indent}".join(map(encode, items))]
 
 
 def _plain(value):
     """Diagnostics as the lines they print, in lists too."""
     if isinstance(value, list):
-        return [_plain(item) for item in value]
+        return [
+            str(item) if type(item) is Diagnostic else _plain(item) if type(item) is list else item
+            for item in value
+        ]
     return str(value) if isinstance(value, Diagnostic) else value
 
 
