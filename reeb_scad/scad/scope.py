@@ -62,7 +62,15 @@ class Scope:
 
     def module(self, name: str):
         """The user module ``name`` (a definition and its scope), or ``None``."""
-        return self._find("modules", name)
+        scope = self
+        while scope is not None:  # every call looks up its module: the loop is written out
+            modules = scope.modules
+            if modules and name in modules:
+                return modules[name]
+            if scope.libraries:
+                return self._find("modules", name)  # the general walk, from the start
+            scope = scope.parent
+        return None
 
     def _find(self, namespace: str, name: str):
         scope = self
