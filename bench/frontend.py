@@ -12,8 +12,9 @@ For each program, in one run:
 and the ratio of the command line's time to OpenSCAD's (below 1: reeb-scad
 is faster).  The programs: 10^4, 10^5 and 10^6 literal statements
 ``translate([x, y, z]) cube([1, 1, 1]);`` (x, y in 0..300, z in 0..30, seed
-1), a triple ``for`` making 10^4 and 10^5 cubes, and a Menger sponge of
-level 3 (a recursive module, 8000 cubes).
+1); 10^5 statements of the main bench's sparse family, whose coordinates
+(to 1/1000) are exact rationals; a triple ``for`` making 10^4 and 10^5
+cubes; and a Menger sponge of level 3 (a recursive module, 8000 cubes).
 
 Writes bench/frontend.md.
 
@@ -35,6 +36,8 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
+import numpy as np  # noqa: E402
+from families import FAMILIES  # noqa: E402
 from run import warm_memory  # noqa: E402
 
 WARM_GB = 8  # touched once before timing (the virtual machine's first touch is slow)
@@ -63,6 +66,15 @@ def write_programs(folder: Path, million: bool) -> list[tuple[str, Path]]:
                 x, y, z = rng.randint(0, 300), rng.randint(0, 300), rng.randint(0, 30)
                 out.write(f"translate([{x},{y},{z}]) cube([1,1,1]);\n")
         programs.append((f"{count:,} literal cube statements", path))
+    path = folder / "sparse100000.scad"
+    with path.open("w") as out:  # the main bench's sparse family, coordinates to 1/1000
+        for lo, hi in FAMILIES["sparse"](100_000).round(3):
+            size = np.maximum(hi - lo, 0.001)
+            out.write(
+                f"translate([{lo[0]:.3f}, {lo[1]:.3f}, {lo[2]:.3f}]) "
+                f"cube([{size[0]:.3f}, {size[1]:.3f}, {size[2]:.3f}]);\n"
+            )
+    programs.append(("100,000 cube statements, decimal coordinates", path))
     for inner, label in ((9, "10^4"), (99, "10^5")):
         path = folder / f"loop{label[-1]}.scad"
         path.write_text(

@@ -25,7 +25,6 @@ import os
 import statistics
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -120,41 +119,6 @@ def _log(x: float) -> float:
     return math.log(max(x, 1e-12))
 
 
-def cli_end_to_end(n: int, workdir: Path) -> dict:
-    """reeb-scad on a file of n cube statements (parse, evaluate, sweep, JSON) vs the union."""
-    boxes = FAMILIES["sparse"](n)
-    scad = workdir / f"clutter_{n}.scad"
-    with scad.open("w") as out:
-        for lo, hi in boxes.round(3):
-            size = hi - lo
-            out.write(
-                f"translate([{lo[0]:.3f}, {lo[1]:.3f}, {lo[2]:.3f}]) "
-                f"cube([{max(size[0], 0.001):.3f}, {max(size[1], 0.001):.3f}, "
-                f"{max(size[2], 0.001):.3f}]);\n"
-            )
-    start = time.perf_counter()
-    done = subprocess.run(
-        [sys.executable, "-m", "reeb_scad", str(scad), "--json", str(workdir / "out.json")],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    cli = time.perf_counter() - start
-    if done.returncode != 0:
-        return {"status": "failed: " + done.stderr[-200:]}
-    code = (
-        f"import sys, time, reeb_scad; sys.path.insert(0, {str(HERE)!r}); "
-        f"from worker import _union; m = reeb_scad.load({str(scad)!r}); "
-        "t = time.perf_counter(); _union(m.boxes); print(time.perf_counter() - t)"
-    )
-    union = float(
-        subprocess.run(
-            [sys.executable, "-c", code], capture_output=True, text=True, timeout=600, check=True
-        ).stdout.strip()
-    )
-    return {"status": "ok", "cli": cli, "union": union}
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--families", nargs="+", default=list(FAMILIES))
@@ -162,9 +126,6 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=HERE)
     parser.add_argument(
         "--methods", nargs="+", choices=METHODS, default=METHODS, help="a subset, in table order"
-    )
-    parser.add_argument(
-        "--no-cli", action="store_true", help="skip the CLI on a file of 10^5 cube statements"
     )
     args = parser.parse_args()
     wanted = [m for m in METHODS if m in args.methods]
@@ -189,11 +150,8 @@ def main() -> None:
                     history.append((n, result["seconds"]))
                 else:
                     history.append((n, LIMIT * 10))
-    with tempfile.TemporaryDirectory() as tmp:
-        long_enough = args.max_n >= 100_000 and not args.no_cli
-        end_to_end = cli_end_to_end(100_000, Path(tmp)) if long_enough else None
     print(f"bench: {time.perf_counter() - started:.0f} s", file=sys.stderr)
-    report = format_report(results, methods, missing, end_to_end, args.families)
+    report = format_report(results, methods, missing, args.families)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "results.md").write_text(report)
     plot(results, methods, args.families, args.out / "scaling.png")
@@ -205,7 +163,7 @@ def _seconds(results, family, method, n):
     return r["seconds"] if r and r["status"] == "ok" else None
 
 
-def format_report(results, methods, missing, end_to_end, families) -> str:
+def format_report(results, methods, missing, families) -> str:
     lines = [
         "# Benchmark",
         "",
@@ -249,11 +207,11 @@ def format_report(results, methods, missing, end_to_end, families) -> str:
             if any(cells):
                 lines.append(f"| {n} | " + " | ".join(cells) + " |")
         lines.append("")
-    lines += ["## Targets", ""] + targets(results, end_to_end) + [""]
+    lines += ["## Targets", ""] + targets(results) + [""]
     return "\n".join(lines)
 
 
-def targets(results, end_to_end) -> list[str]:
+def targets(results) -> list[str]:
     out = []
 
     def check(text, ok):
@@ -295,13 +253,6 @@ def targets(results, end_to_end) -> list[str]:
                 "(target at most 13)",
                 b / a <= 13,
             )
-    if end_to_end and end_to_end["status"] == "ok":
-        c, u = end_to_end["cli"], end_to_end["union"]
-        check(
-            f"CLI end to end on 10^5 cube statements (parse, evaluate, sweep, JSON): {c:.3g} s; "
-            f"manifold3d's union of the same boxes alone: {u:.3g} s (target: no longer)",
-            c <= u,
-        )
     return out
 
 
