@@ -412,6 +412,15 @@ TETRAHEDRON = "3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n"
         ("nan.off", "OFF\n4 4 0\nnan 0 0\n1 0 0\n0 1 0\n0 0 1\n" + TETRAHEDRON,
          "error: the mesh has vertices that are not finite numbers"),
         ("huge.off", "OFF\n1000000000000 1 0\n0 0 0\n",
+         "error: the OFF header promises 1000000000000 vertices and 1 face, "
+         "but the file holds only 3 numbers after it"),
+        ("short.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n",
+         "error: the OFF header promises 4 vertices and 4 faces, "
+         "but the file holds only 16 numbers after it"),
+        ("extra.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n" + TETRAHEDRON,
+         "error: the OFF header promises 4 vertices and 3 faces, "
+         "but 8 lines of vertices and faces follow it"),
+        ("junk.off", "OFF\n4 4 0\n0 0 0\n1 0 x\n0 1 0\n0 0 1\n" + TETRAHEDRON,
          "error: cannot read the mesh: the file is not a valid OFF file"),
         ("junk.stl", b"\xff" * 80 + (5).to_bytes(4, "little") + b"\x01" * 30,
          "error: the file holds no triangles"),

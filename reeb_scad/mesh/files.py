@@ -24,6 +24,8 @@ def load_mesh(path: str | Path) -> TriangleMesh:
     if not Path(path).is_file():
         raise InputFileError("cannot read the file: No such file or directory", file=name)
     kind = Path(path).suffix.lower().lstrip(".").upper()
+    if kind == "OFF":
+        check_off_counts(Path(path).read_bytes(), name)
     try:
         loaded = trimesh.load(name, force="mesh", process=False)
     except Exception:  # trimesh raises many kinds on malformed files, none of them ours
@@ -44,3 +46,53 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         return validated_mesh(loaded.vertices, loaded.faces, "the mesh")
     except ReebScadError as exc:
         raise type(exc)(exc.message, file=name) from None
+
+
+def check_off_counts(data: bytes, name: str) -> None:
+    """Refuse an OFF file whose header's counts disagree with its data.
+
+    A reader that trusts the header either fails without saying why or
+    reads part of the file, and the part looks like a mesh with a hole.
+    The header promises ``V`` vertices and ``F`` faces: the data must hold
+    at least ``3V + 4F`` numbers, and in a file of one element per line (as
+    OpenSCAD and most tools write), no more than ``V + F`` lines.  Anything
+    this does not understand is left to the reader.
+
+    >>> check_off_counts(b"OFF\\n3 1 0\\n0 0 0\\n1 0 0\\n0 1 0\\n3 0 1 2\\n", "t.off")
+    >>> check_off_counts(b"OFF\\n1000 1 0\\n0 0 0\\n", "t.off")
+    Traceback (most recent call last):
+    ...
+    reeb_scad.errors.InputFileError: t.off: error: the OFF header promises 1000 vertices \
+and 1 face, but the file holds only 3 numbers after it
+    """
+    lines = [line.split(b"#", 1)[0].split() for line in data.splitlines()]
+    lines = [line for line in lines if line]
+    if not lines or lines[0][0] != b"OFF":
+        return
+    if len(lines[0]) > 1:  # "OFF V F E" on one line
+        counts, body = lines[0][1:], lines[1:]
+    else:
+        counts, body = (lines[1] if len(lines) > 1 else []), lines[2:]
+    try:
+        vertices, faces = int(counts[0]), int(counts[1])
+    except (IndexError, ValueError):
+        return
+    if vertices < 0 or faces < 0:
+        return
+    said = (
+        f"the OFF header promises {_count(vertices, 'vertex', 'vertices')} "
+        f"and {_count(faces, 'face', 'faces')}"
+    )
+    numbers = sum(len(line) for line in body)
+    if numbers < 3 * vertices + 4 * faces:
+        raise InputFileError(
+            f"{said}, but the file holds only {numbers} numbers after it", file=name
+        )
+    if len(body) > vertices + faces and all(len(line) == 3 for line in body[:vertices]):
+        raise InputFileError(
+            f"{said}, but {len(body)} lines of vertices and faces follow it", file=name
+        )
+
+
+def _count(n: int, one: str, many: str) -> str:
+    return f"{n} {one if n == 1 else many}"
