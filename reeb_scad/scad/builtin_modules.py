@@ -84,8 +84,58 @@ def _bool(value) -> bool:
 # -- 3D and 2D primitives ----------------------------------------------------------------------
 
 
+#: Calls whose arguments bind plainly skip the general binding (:func:`plain_arguments`).
+PLAIN_ARGUMENTS = True
+
+
+def plain_arguments(interpreter, call, scope: Scope, names: tuple[str, ...]) -> dict | None:
+    """A call's arguments by parameter name, when they bind plainly; else ``None``.
+
+    Plainly: positional arguments first, no more of them than parameters,
+    then named ones, each a parameter not yet given, and no ``$`` argument,
+    so that binding cannot warn and makes no scope.  Machine-written models
+    are 10^5 calls such as ``translate([1, 2, 3]) cube([1, 1, 1])``; this
+    is :func:`bind` without its general loop.  Undef values count as not
+    given, as there.
+    """
+    if not PLAIN_ARGUMENTS:
+        return None
+    arguments = call.arguments
+    if len(arguments) > len(names):
+        return None
+    given: list[str] = []
+    named = False
+    for k, argument in enumerate(arguments):
+        name = argument.name
+        if name is None:
+            if named:
+                return None  # a positional argument after a named one
+            given.append(names[k])
+        elif name in given or name not in names:
+            return None
+        else:
+            named = True
+            given.append(name)
+    bound = {}
+    evaluate = interpreter.eval
+    for name, argument in zip(given, arguments):
+        value = evaluate(argument.value, scope)
+        if value is not None:
+            bound[name] = value
+    return bound
+
+
+def _only_calls(statements) -> bool:
+    for statement in statements:  # noqa: SIM110 - a loop: all() of a generator is slower
+        if type(statement) is not ast.ModuleCall:
+            return False
+    return True
+
+
 def cube(interpreter, call, scope):
-    bound, inner = bind(interpreter, call, scope, ("size", "center"))
+    bound = plain_arguments(interpreter, call, scope, ("size", "center"))
+    if bound is None:
+        bound, _ = bind(interpreter, call, scope, ("size", "center"))
     _no_children(interpreter, call)
     size = [1, 1, 1]
     raw = bound.get("size")
@@ -260,8 +310,16 @@ def _transform(call, matrix, children) -> Node:
 
 
 def translate(interpreter, call, scope):
-    bound, inner = bind(interpreter, call, scope, ("v",))
-    children = _children(interpreter, call, inner)
+    bound = plain_arguments(interpreter, call, scope, ("v",))
+    if bound is not None and _only_calls(call.children):
+        # No $ argument, and nothing to define or assign: the children run in this scope.
+        children = interpreter.instantiate_all(call.children, scope)
+    else:
+        if bound is None:
+            bound, inner = bind(interpreter, call, scope, ("v",))
+        else:
+            inner = Scope(scope)
+        children = _children(interpreter, call, inner)
     return _transform(call, translation(_translation(interpreter, call, bound.get("v"))), children)
 
 

@@ -195,3 +195,64 @@ def test_literal_statements_are_one_token_and_a_run_of_them_one_more():
     text = "cube(1);\nm() translate([1, 2, 3]) cube(2, center=true); cube(3);\nx = 1; cube(4);"
     kinds = [token.type for token in lark.lex(text)]
     assert kinds[0] == "CALL_RUN" and "CALL_CHAIN" in kinds
+
+
+# -- the interpreter's route for calls whose arguments bind plainly ---------------------------
+
+
+def _evaluated(text: str):
+    from reeb_scad.csg.writer import to_csg
+    from reeb_scad.scad import evaluate_tree
+
+    def positions(node):
+        return (node.name, dump(node.pos) if node.pos else None, node.call,
+                tuple(positions(c) for c in node.children))  # fmt: skip
+
+    try:
+        evaluation = evaluate_tree(parse_program(text, "m.scad"))
+    except ReebScadError as exc:
+        return str(exc)
+    warnings = [str(w) for w in evaluation.warnings]
+    return to_csg(evaluation.tree), positions(evaluation.tree), warnings, evaluation.echoes
+
+
+def assert_same_evaluation(text: str) -> None:
+    from reeb_scad.scad import builtin_modules
+
+    fast = _evaluated(text)
+    builtin_modules.PLAIN_ARGUMENTS = False
+    try:
+        general = _evaluated(text)
+    finally:
+        builtin_modules.PLAIN_ARGUMENTS = True
+    assert fast == general, text
+
+
+@settings(max_examples=300, deadline=None)
+@given(_programs)
+def test_plainly_bound_calls_evaluate_as_the_general_route_does(text):
+    assert_same_evaluation(text)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "translate([1, 2, 3]) cube([1, 2, 3]);",
+        "translate([1, 2, 3]) cube(2, true); cube(size = [1, 2, 3], center = false);",
+        "cube(true); cube([1, 2]); cube([1, 2, 3, 4]); cube(1, 2, 3); cube(size = 1, size = 2);",
+        "cube(-1); cube([0, 1, 1]); cube(1e400); cube(center = true); cube();",
+        "translate([1, 2]) cube(); translate(true) cube(); translate() cube();",
+        "translate([1, 2, 3]) { x = 1; cube(x); } translate([1, 2, 3], 4) cube();",
+        "translate([0.5, 0, 0]) translate([0, 1, 0]) for (i = [0:1]) cube(i + 1);",
+        "module cube(s) { echo(s); } translate([1, 2, 3]) cube([4, 5, 6]);",
+        "module translate(v) { echo(v); children(); } translate([1, 2, 3]) cube([1, 1, 1]);",
+        "module m() { translate([1, 0, 0]) children(); } m() translate([0, 1, 0]) cube(1);",
+        "translate([1, 2, 3]) cube(1) cube(2);",
+        "translate([1, 2, 3], $fn = 3) cube(1, $fs = 2); translate(v = [1, 2, 3]) cube(1);",
+        "cube(size = 1, 2); cube(center = true, 2); cube(1, size = 2); cube(undef, true);",
+        "v = [1, 2, 3]; for (i = [0:2]) translate(v * i) cube(v[i], center = i == 1);",
+        "translate([1, 2, 3]) cube(1, undef_name = 2); translate(echo(\"x\") [1, 2, 3]) cube();",
+    ],
+)
+def test_plainly_bound_call_cases(text):
+    assert_same_evaluation(text)
