@@ -350,8 +350,14 @@ def number_vector_values(text: str) -> tuple:
     Integers are ints and other values Fractions, as evaluating each literal
     gives; :data:`_OUT_OF_RANGE` when a literal overflows a double.
     """
+    body = text[1:-1]
+    if "." not in body and "e" not in body and "E" not in body:
+        try:  # whole numbers, the common case: int() reads " -7 " as the general rule does
+            return tuple(int(piece) for piece in body.split(","))
+        except ValueError:  # "- 7": a blank after the sign
+            pass
     values = []
-    for piece in text[1:-1].split(","):
+    for piece in body.split(","):
         literal = piece.strip(_BLANKS)
         negative = literal.startswith("-")
         if negative:
