@@ -70,6 +70,8 @@ def parse_number(text: str) -> int | Fraction | None:
         value = digits * 10**exponent
     else:
         value = Fraction(digits, 10**-exponent)
+    if exponent + len(significant) <= 308:  # below 10^308, within a double's range
+        return value
     return value if value <= _DOUBLE_MAX else None
 
 
