@@ -320,8 +320,16 @@ def equal(a, b) -> bool:
 
 
 def less(op: str, a, b, warn: Warn | None = None):
-    """``< <= > >=`` between two numbers or two strings; undef otherwise."""
-    if (is_number(a) and is_number(b)) or (type(a) is str and type(b) is str):
+    """``< <= > >=`` between two numbers, two strings or two booleans; undef otherwise.
+
+    >>> less(">", True, False), less("<", 0, True)
+    (True, None)
+    """
+    if (
+        (is_number(a) and is_number(b))
+        or (type(a) is str and type(b) is str)
+        or (type(a) is bool and type(b) is bool)
+    ):
         if op == "<":
             return a < b
         if op == "<=":

@@ -215,14 +215,23 @@ def _exp(x):
 
 def _extreme(pick):
     name = pick.__name__
+    order = ">" if pick is max else "<"
 
     def call(interpreter, arguments, expr, scope):
         values = _numbers(arguments)
         if not values:
             _warn(interpreter, expr, f"{name}() number of parameters does not match")
             return None
+        if len(values) == 1 and type(values[0]) is tuple and values[0]:
+            # OpenSCAD keeps the first item, then each later one that compares
+            # greater (less) with what it keeps, silently: max([true, 0]) is true.
+            best = values[0][0]
+            for item in values[0][1:]:
+                if v.less(order, item, best):
+                    best = item
+            return best
         if len(values) == 1 and type(values[0]) is tuple:
-            numbers = [x for x in values[0] if v.is_number(x)]  # others are skipped
+            numbers = []
         elif all(v.is_number(x) for x in values):
             numbers = values
         else:

@@ -92,6 +92,12 @@ PROGRAMS = [
     "foo(); bar = baz(); cube(1);",
     # built-in functions
     "echo(abs(-2), abs(2.5), sign(-3), sign(0), sign(0.5), min(3, 1, 2), max([4, 9, 2]), min([]));",
+    # a vector's max and min: the first item, then each later one that compares past it
+    'echo(max([true, 0]), max([0, true]), max(["a", 1, 5]), max([1, "a", 5]), max(["a", "b"]));',
+    "echo(max([[1], [2]]), max([[1, 2], [1, 3], 0]), max([undef, 3]), max([1, undef, 3]));",
+    'echo(min([true, 0]), min([0, true, -1]), min(["b", "a"]), min([[2], [1]]), max([1, [2]]));',
+    "echo(max([1/0, 2]), max([0/0, 2]), max([2, 0/0]), max([[1], [1, 0]]), max([false, 0, true]));",
+    "echo(max(concat(true, 0)), true > false, false >= true, true < true, 0 > true, [1] > [0]);",
     "echo(sin(30), cos(60), sin(90), cos(90), sin(180), tan(45), sin(45), cos(30), tan(30));",
     "echo(asin(1), acos(0), atan(1), atan2(1, 1), atan2(-1, -1), asin(2));",
     "echo(floor(2.7), floor(-2.7), ceil(2.1), ceil(-2.1), round(2.5), round(-2.5), round(0.49));",
