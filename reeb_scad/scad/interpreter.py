@@ -231,7 +231,10 @@ class Interpreter(Expressions):
             return None
         else:
             branch = statement.otherwise
-        children = self.body(branch, Scope(scope))
+        if _only_calls(branch):  # nothing to define or assign: no scope of its own needed
+            children = self.instantiate_all(branch, scope)
+        else:
+            children = self.body(branch, Scope(scope))
         return Node("group", children=tuple(children), pos=statement.pos, call="if")
 
     def call_module(self, call: ast.ModuleCall, scope: Scope) -> Node | None:
