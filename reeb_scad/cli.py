@@ -352,8 +352,13 @@ def _mesh_warnings(mesh, name: str) -> list[Diagnostic]:
     """A mesh that encloses no volume is a flat surface: its graph is seldom what was meant."""
     import numpy as np
 
-    extent = float(np.ptp(mesh.vertices, axis=0).max()) if len(mesh.vertices) else 0.0
-    if abs(mesh.volume()) <= 1e-12 * max(extent, 1e-300) ** 3:
+    extents = np.ptp(mesh.vertices, axis=0) if len(mesh.vertices) else np.zeros(3)
+    flat = not extents.all()
+    if not flat:  # against its bounding box, divided out: 1e300 ** 3 would overflow
+        with np.errstate(all="ignore"):
+            ratio = abs(mesh.volume()) / extents[0] / extents[1] / extents[2]
+        flat = bool(ratio <= 1e-12)
+    if flat:
         return [Diagnostic("the mesh encloses no volume: it is flat (two sides of one sheet)",
                            file=name)]  # fmt: skip
     return []

@@ -433,6 +433,15 @@ def test_bad_mesh_files_say_so_in_our_words(tmp_path, name, data, message):
     assert done.returncode == 1 and done.stderr == f"{path}: {message}\n"
 
 
+def test_a_mesh_of_huge_coordinates_is_read_and_a_needle_is_not_flat(tmp_path):
+    """A vertex at 1e300: trimesh's merge would overflow, and so would extent ** 3."""
+    path = tmp_path / "needle.off"
+    path.write_text("OFF\n4 4 0\n1e300 0 0\n1 0 0\n0 1 0\n0 0 1\n" + TETRAHEDRON)
+    done = run(path, "--strict")
+    assert done.returncode == 0 and done.stderr == "", done.stderr
+    assert "2 nodes (1 min, 1 max), 1 arc" in done.stdout
+
+
 def test_a_flat_mesh_is_warned_of(tmp_path):
     path = tmp_path / "flat.off"  # a tetrahedron pressed flat: closed, and no volume
     path.write_text("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0.3 0.3 0\n" + TETRAHEDRON)
@@ -440,3 +449,6 @@ def test_a_flat_mesh_is_warned_of(tmp_path):
     assert done.returncode == 0
     assert f"{path}: warning: the mesh encloses no volume" in done.stderr
     assert run(path, "--strict").returncode == 1
+    tilted = tmp_path / "tilted.off"  # flat too, in the plane x + y = z
+    tilted.write_text("OFF\n4 4 0\n0 0 0\n1 0 1\n0 1 1\n0.5 0.5 1\n" + TETRAHEDRON)
+    assert "the mesh encloses no volume" in run(tilted).stderr

@@ -9,6 +9,10 @@ import numpy as np
 from reeb_scad.errors import InputFileError, ReebScadError
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
 
+#: trimesh merges vertices closer than 1e-8 through int64 (coordinates times 1e8):
+#: beyond this, only vertices that are equal are merged.
+_MERGE_REACH = 1e10
+
 MESH_SUFFIXES = (".off", ".stl", ".obj", ".ply", ".glb", ".gltf", ".3mf", ".dae")
 
 
@@ -36,14 +40,20 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         raise InputFileError("the file holds no triangles", file=name)
     if not np.isfinite(loaded.vertices).all():
         raise InputFileError("the mesh has vertices that are not finite numbers", file=name)
+    vertices, faces = np.asarray(loaded.vertices, np.float64), np.asarray(loaded.faces)
+    if np.abs(vertices).max() < _MERGE_REACH:
+        try:
+            loaded.merge_vertices()
+        except Exception:
+            raise InputFileError(
+                f"cannot read the mesh: the file is not a valid {kind} file", file=name
+            ) from None
+        vertices, faces = loaded.vertices, loaded.faces
+    else:  # trimesh would overflow: equal vertices only
+        vertices, inverse = np.unique(vertices, axis=0, return_inverse=True)
+        faces = inverse.ravel()[faces]
     try:
-        loaded.merge_vertices()
-    except Exception:
-        raise InputFileError(
-            f"cannot read the mesh: the file is not a valid {kind} file", file=name
-        ) from None
-    try:
-        return validated_mesh(loaded.vertices, loaded.faces, "the mesh")
+        return validated_mesh(vertices, faces, "the mesh")
     except ReebScadError as exc:
         raise type(exc)(exc.message, file=name) from None
 
