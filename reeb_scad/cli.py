@@ -215,6 +215,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             sys.stdout.flush()  # here, where a full disk or a closed pipe can still be told
             return status
     except ReebScadError as exc:
+        if exc.pos is None and exc.file is None:  # about the whole model: name it
+            exc.file = "<stdin>" if args.model == "-" else args.model
         print(exc, file=sys.stderr)
         return 1
     except BrokenPipeError:  # the reader went away (| head): stop quietly, as Unix tools do

@@ -23,11 +23,16 @@ import numpy as np
 
 from reeb_scad.axes import plane_axes
 from reeb_scad.connectivity import ranges
+from reeb_scad.errors import BadValueError
 
 # Candidate pairs examined per vectorised step: bounds the temporary arrays.
 _CHUNK = 1 << 22
 # (box, cell) entries handled at once: the cells are cut into slabs along one
 # axis of about this many entries, so that a slab's arrays stay in the cache.
+#: The most touching pairs kept (16 bytes each here, and a few dozen in a sweep's
+#: adjacency): 10^5 copies of one cube would be 5*10^9 pairs, tens of gigabytes.
+MAX_CONTACTS = 100_000_000
+
 _SLAB_ENTRIES = 1 << 17
 # Boxes whose extents choose the grid cell (a strided sample of larger models).
 _CELL_SAMPLE = 1 << 14
@@ -61,7 +66,8 @@ def touching_pairs(boxes: np.ndarray) -> Contacts:
     O(n log n + k); only crowded cells, such as long bars crossing, approach
     all pairs, as their k does.  The grid is worked through in slabs, each
     small enough to stay in the cache, so time per box holds steady as models
-    grow.
+    grow.  More than :data:`MAX_CONTACTS` pairs are a
+    :class:`~reeb_scad.errors.BadValueError`, not a machine out of memory.
     """
     n = len(boxes)
     if n < 2:
@@ -83,9 +89,16 @@ def touching_pairs(boxes: np.ndarray) -> Contacts:
     last = np.floor((hi - origin) / cell).astype(np.int64)
     dims = last.max(axis=0) + 2
     grid = _Grid(lo, hi, first, last, dims)
-    found_pairs, found_dims = [], []
+    found_pairs, found_dims, found = [], [], 0
     for x0, x1 in _slabs(first, last):
         for a, b, dim in grid.pairs_in_slab(x0, x1):
+            found += len(a)
+            if found > MAX_CONTACTS:
+                raise BadValueError(
+                    f"more than {MAX_CONTACTS:,} pairs of boxes touch (boxes that overlap "
+                    "very many others, such as many copies of one cube); each pair needs "
+                    "memory in the sweep"
+                )
             if local is not None:
                 a, b = local[a], local[b]  # back to the caller's numbering
             found_pairs.append(np.stack([np.minimum(a, b), np.maximum(a, b)], axis=1))

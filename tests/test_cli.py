@@ -433,6 +433,23 @@ def test_bad_mesh_files_say_so_in_our_words(tmp_path, name, data, message):
     assert done.returncode == 1 and done.stderr == f"{path}: {message}\n"
 
 
+def test_too_many_touching_pairs_are_an_error_not_a_machine_out_of_memory(
+    tmp_path, monkeypatch, capsys
+):
+    """50,000 copies of one cube are 1.25*10^9 touching pairs: it stops, and says why."""
+    from reeb_scad import contacts
+
+    monkeypatch.setattr(contacts, "MAX_CONTACTS", 100)
+    model = tmp_path / "copies.scad"
+    model.write_text("cube(1);\n" * 30)  # 435 pairs
+    assert main([str(model), "--json", str(tmp_path / "g.json")]) == 1
+    said = capsys.readouterr().err
+    assert f"{model}: error: more than 100 pairs of boxes touch" in said
+    assert not (tmp_path / "g.json").exists()
+    model.write_text("cube(1);\n" * 14)  # 91 pairs: fine
+    assert main([str(model)]) == 0
+
+
 def test_a_mesh_of_huge_coordinates_is_read_and_a_needle_is_not_flat(tmp_path):
     """A vertex at 1e300: trimesh's merge would overflow, and so would extent ** 3."""
     path = tmp_path / "needle.off"
