@@ -40,8 +40,7 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         raise InputFileError("the file holds no triangles", file=name)
     if not np.isfinite(loaded.vertices).all():
         raise InputFileError("the mesh has vertices that are not finite numbers", file=name)
-    vertices, faces = np.asarray(loaded.vertices, np.float64), np.asarray(loaded.faces)
-    if np.abs(vertices).max() < _MERGE_REACH:
+    if np.abs(loaded.vertices).max() < _MERGE_REACH:
         try:
             loaded.merge_vertices()
         except Exception:
@@ -50,8 +49,8 @@ def load_mesh(path: str | Path) -> TriangleMesh:
             ) from None
         vertices, faces = loaded.vertices, loaded.faces
     else:  # trimesh would overflow: equal vertices only
-        vertices, inverse = np.unique(vertices, axis=0, return_inverse=True)
-        faces = inverse.ravel()[faces]
+        vertices, inverse = np.unique(loaded.vertices, axis=0, return_inverse=True)
+        faces = inverse.ravel()[np.asarray(loaded.faces)]
     try:
         return validated_mesh(vertices, faces, "the mesh")
     except ReebScadError as exc:

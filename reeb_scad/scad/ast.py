@@ -374,3 +374,14 @@ Statement = (
 class Program:
     body: tuple[Statement, ...]
     file: str | None
+
+
+def only_calls(statements) -> bool:
+    """Are these statements all module calls, so that running them defines and assigns nothing?
+
+    The children of most calls are one call; they need no scope of their own.
+    """
+    for statement in statements:  # noqa: SIM110 - a loop: all() of a generator is slower
+        if type(statement) is not ModuleCall:
+            return False
+    return True

@@ -125,13 +125,6 @@ def plain_arguments(interpreter, call, scope: Scope, names: tuple[str, ...]) -> 
     return bound
 
 
-def _only_calls(statements) -> bool:
-    for statement in statements:  # noqa: SIM110 - a loop: all() of a generator is slower
-        if type(statement) is not ast.ModuleCall:
-            return False
-    return True
-
-
 def cube(interpreter, call, scope):
     bound = plain_arguments(interpreter, call, scope, ("size", "center"))
     if bound is None:
@@ -311,14 +304,10 @@ def _transform(call, matrix, children) -> Node:
 
 def translate(interpreter, call, scope):
     bound = plain_arguments(interpreter, call, scope, ("v",))
-    if bound is not None and _only_calls(call.children):
-        # No $ argument, and nothing to define or assign: the children run in this scope.
-        children = interpreter.instantiate_all(call.children, scope)
+    if bound is not None:  # no $ argument: the children's scope would hold nothing of ours
+        children = interpreter.child_body(call.children, scope)
     else:
-        if bound is None:
-            bound, inner = bind(interpreter, call, scope, ("v",))
-        else:
-            inner = Scope(scope)
+        bound, inner = bind(interpreter, call, scope, ("v",))
         children = _children(interpreter, call, inner)
     return _transform(call, translation(_translation(interpreter, call, bound.get("v"))), children)
 

@@ -57,14 +57,6 @@ class Plan:
     instantiations: tuple[ast.Statement, ...]
 
 
-def _only_calls(statements) -> bool:
-    """Are these statements all module calls (the children of most calls are one)?"""
-    for statement in statements:  # noqa: SIM110 - a loop: all() of a generator is slower
-        if type(statement) is not ast.ModuleCall:
-            return False
-    return True
-
-
 class Interpreter(Expressions):
     """Evaluate programs; collects warnings and ``echo`` lines as it goes.
 
@@ -112,9 +104,15 @@ class Interpreter(Expressions):
             return Node("group", children=(self.root,))
         return Node("group", children=tuple(nodes))
 
+    def child_body(self, statements, scope: Scope) -> list[Node]:
+        """Run statements in a scope of their own, made only where they need one."""
+        if ast.only_calls(statements):  # nothing to define or assign
+            return self.instantiate_all(statements, scope)
+        return self.body(statements, Scope(scope))
+
     def body(self, statements, scope: Scope, overrides=()) -> list[Node]:
         """Run a scope's statements in ``scope``; the nodes its instantiations made."""
-        if not overrides and _only_calls(statements):  # nothing to define or assign first
+        if not overrides and ast.only_calls(statements):  # nothing to define or assign first
             return self.instantiate_all(statements, scope)
         plan = self.prepare(statements, scope, overrides)
         return self.instantiate_all(plan.instantiations, scope)
@@ -146,7 +144,7 @@ class Interpreter(Expressions):
         return nodes
 
     def plan(self, statements, overrides=()) -> Plan:
-        if not overrides and _only_calls(statements):
+        if not overrides and ast.only_calls(statements):
             return Plan((), (), (), (), tuple(statements))
         key = id(statements)
         cached = self._plans.get(key)
@@ -231,10 +229,7 @@ class Interpreter(Expressions):
             return None
         else:
             branch = statement.otherwise
-        if _only_calls(branch):  # nothing to define or assign: no scope of its own needed
-            children = self.instantiate_all(branch, scope)
-        else:
-            children = self.body(branch, Scope(scope))
+        children = self.child_body(branch, scope)
         return Node("group", children=tuple(children), pos=statement.pos, call="if")
 
     def call_module(self, call: ast.ModuleCall, scope: Scope) -> Node | None:
