@@ -26,18 +26,16 @@ from __future__ import annotations
 import argparse
 import random
 import shutil
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 import numpy as np  # noqa: E402
 from families import FAMILIES  # noqa: E402
+from processes import child_output, whole_process  # noqa: E402
 from run import warm_memory  # noqa: E402
 
 WARM_GB = 8  # touched once before timing (the virtual machine's first touch is slow)
@@ -87,13 +85,6 @@ def write_programs(folder: Path, million: bool) -> list[tuple[str, Path]]:
     return programs
 
 
-# Runs its arguments and prints the child's status and peak memory (KB).
-_WRAPPER = (
-    "import resource, subprocess, sys\n"
-    "done = subprocess.run(sys.argv[1:], capture_output=True)\n"
-    "print(done.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
-)
-
 _STAGES = (
     "import gc, sys, time\n"
     "from reeb_scad.scad.parser import parse_program, read_source\n"
@@ -107,36 +98,10 @@ _STAGES = (
     "print(parsed - start, time.perf_counter() - parsed, len(model.boxes))\n"
 )
 
-_ENV = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "MPLBACKEND": "Agg"}
-
-
-def whole(command: list[str], cwd: Path) -> tuple[float, float, int]:
-    """(seconds, peak MB, exit status) of a command as a whole process."""
-    start = time.perf_counter()
-    done = subprocess.run(
-        [sys.executable, "-c", _WRAPPER, *command],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=1800,
-        env=_ENV,
-    )
-    seconds = time.perf_counter() - start
-    status, peak = done.stdout.split()
-    return seconds, int(peak) / 1024, int(status)
-
 
 def stages(path: Path) -> tuple[float, float, int]:
     """(parse seconds, evaluate seconds, boxes) in a fresh process."""
-    done = subprocess.run(
-        [sys.executable, "-c", _STAGES, str(path)],
-        capture_output=True,
-        text=True,
-        timeout=1800,
-        check=True,
-        env=_ENV,
-    )
-    parse, evaluate, boxes = done.stdout.split()
+    parse, evaluate, boxes = child_output(_STAGES, str(path)).split()
     return float(parse), float(evaluate), int(boxes)
 
 
@@ -153,8 +118,9 @@ def main() -> None:
         work = Path(folder)
         for label, path in write_programs(work, million=not args.skip_million):
             parse, evaluate, boxes = stages(path)
-            cli = whole([sys.executable, "-m", "reeb_scad", str(path), "--json", "out.json"], work)
-            ours = whole([openscad, "-o", "out.csg", str(path)], work) if openscad else None
+            ours_cli = [sys.executable, "-m", "reeb_scad", str(path), "--json", "out.json"]
+            cli = whole_process(ours_cli, work)
+            ours = whole_process([openscad, "-o", "out.csg", str(path)], work) if openscad else None
             rows.append((label, boxes, parse, evaluate, cli, ours))
             theirs = f"{ours[0]:.2f} s" if ours else "no openscad"
             print(

@@ -18,39 +18,19 @@ Writes bench/hostile.md.
 from __future__ import annotations
 
 import argparse
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
 
-
-# Runs its arguments and prints the child's status and peak memory (KB): one process per
-# case, so that each case's peak is its own.
-_WRAPPER = (
-    "import resource, subprocess, sys\n"
-    "done = subprocess.run(sys.argv[1:], capture_output=True)\n"
-    "print(done.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
-)
+from processes import child_output, whole_process  # noqa: E402
 
 
 def measure(args: list[str], cwd: Path) -> tuple[float, float, int]:
     """(seconds, peak MB, exit status) of ``reeb-scad ARGS`` as a whole process."""
-    start = time.perf_counter()
-    done = subprocess.run(
-        [sys.executable, "-c", _WRAPPER, sys.executable, "-m", "reeb_scad", *args],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        env={"PYTHONPATH": str(ROOT), "MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"},
-    )
-    seconds = time.perf_counter() - start
-    status, peak = done.stdout.split()
-    return seconds, int(peak) / 1024, int(status)
+    return whole_process([sys.executable, "-m", "reeb_scad", *args], cwd, timeout=600)
 
 
 _PARSE_ONLY = (
@@ -65,15 +45,7 @@ _PARSE_ONLY = (
 
 def parse_seconds(path: Path) -> float:
     """Seconds that ``parse_program`` alone takes on PATH, in a fresh process."""
-    done = subprocess.run(
-        [sys.executable, "-c", _PARSE_ONLY, str(path)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-        check=True,
-        env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"},
-    )
-    return float(done.stdout)
+    return float(child_output(_PARSE_ONLY, str(path), timeout=600))
 
 
 def main() -> None:
