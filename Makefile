@@ -17,10 +17,13 @@ $(BIN)/.installed: pyproject.toml
 demo: $(BIN)/.installed
 	$(BIN)/reeb-scad $(MODEL) --axis $(AXIS)
 
-# The system tools the tests use: Debian's OpenSCAD (cross-checks) and Graphviz.
+# The system tools the tests use: Debian's OpenSCAD (cross-checks), Graphviz, and
+# fontconfig with OpenSCAD's default font (text()).
 tools:
-	@if ! command -v openscad >/dev/null || ! command -v dot >/dev/null; then \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq openscad graphviz; \
+	@if ! command -v openscad >/dev/null || ! command -v dot >/dev/null \
+	    || ! command -v fc-match >/dev/null || ! fc-list | grep -q "Liberation Sans"; then \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	        openscad graphviz fontconfig fonts-liberation2; \
 	fi
 
 lint: $(BIN)/.installed

@@ -40,16 +40,16 @@ def parse(
     Returns
     -------
     Model
-        The boxes, where each came from, and the warnings of evaluation.
+        The boxes, where each came from, and the warnings of evaluation; a
+        program that is not only boxes has none, and its tree is meshed
+        (``model.curved`` names its first node that is not a box).
 
     Raises
     ------
     ReebScadError
         A :class:`~reeb_scad.errors.ScadSyntaxError`,
-        :class:`~reeb_scad.errors.UnsupportedError` (a node that is not a
-        box), :class:`~reeb_scad.errors.ScadRuntimeError` (a failed
-        ``assert``) or :class:`~reeb_scad.errors.BadValueError`, with its
-        position.
+        :class:`~reeb_scad.errors.ScadRuntimeError` (a failed ``assert``) or
+        :class:`~reeb_scad.errors.BadValueError`, with its position.
 
     Examples
     --------
@@ -94,7 +94,7 @@ def reeb_graph(
     model: Model | np.ndarray,
     axis: str | int = "z",
     domain: str | None = None,
-    method: str = "sweep",
+    method: str = "auto",
     *,
     raw: bool = False,
     progress=None,
@@ -111,9 +111,13 @@ def reeb_graph(
         What a level set is: the cross-section of the solid, or its boundary
         curves.  The method's own domain by default (see
         :data:`~reeb_scad.methods.METHODS`).
-    method : {"sweep", "naive", "mesh"}
-        The exact sweep (either domain), the paper's Algorithm 1 (solid), or
-        manifold3d's union and ascending paths (surface).
+    method : {"auto", "sweep", "naive", "mesh"}
+        ``auto``: the exact sweep where the model is boxes, else the mesh
+        route (``graph.graph["route"]`` says which and why).  ``sweep``: the
+        exact sweep (either domain); ``naive``: the paper's Algorithm 1
+        (solid); ``mesh``: the model meshed by manifold3d with OpenSCAD's
+        tessellation, then ascending paths (surface) or cross-sections
+        between critical heights (solid).
     raw : bool
         With ``method="mesh"``: keep the tie-broken graph, with its extra
         saddle pairs at tied heights.
@@ -140,6 +144,14 @@ def reeb_graph(
     [('min', 0.0), ('split', 1.0), ('join', 2.0), ('max', 3.0)]
     >>> graph.number_of_edges()
     4
+
+    Anything else is meshed as OpenSCAD tessellates it.  A ring lying flat:
+    its cross-sections are annuli (one arc), their boundaries two circles.
+
+    >>> ring = parse("rotate_extrude($fn=16) translate([2, 0]) circle(0.5, $fn=8);", "ring.scad")
+    >>> solid, surface = reeb_graph(ring), reeb_graph(ring, domain="surface")
+    >>> solid.graph["route"], solid.number_of_edges(), surface.number_of_edges()
+    ('mesh: rotate_extrude() at ring.scad:1:1', 1, 2)
     """
     if not isinstance(model, Model):
         model = Model(as_boxes(model))
@@ -147,12 +159,15 @@ def reeb_graph(
         return methods.run(model, axis, domain, method, raw=raw, progress=progress).graph()
 
 
-def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.MultiDiGraph:
-    """The surface Reeb graph of a closed triangle mesh, by ascending paths.
+def mesh_reeb_graph(
+    mesh, axis: str | int = "z", *, raw: bool = False, domain: str = "surface"
+) -> nx.MultiDiGraph:
+    """The Reeb graph of a closed triangle mesh: of its surface by ascending paths,
+    or (``domain="solid"``) of the solid it bounds, from cross-sections.
 
     ``mesh`` is a :class:`~reeb_scad.mesh.surface.TriangleMesh`.  By default
     nodes joined by arcs at one height are merged (the exact graph with ties);
-    ``raw=True`` keeps the tie-broken Morse graph.
+    ``raw=True`` keeps the tie-broken Morse graph (surface only).
 
     Examples
     --------
@@ -163,4 +178,4 @@ def mesh_reeb_graph(mesh, axis: str | int = "z", *, raw: bool = False) -> nx.Mul
     (['min', 'max'], [])
     """
     with paused_gc():
-        return methods.run(mesh, axis, "surface", "mesh", raw=raw).graph()
+        return methods.run(mesh, axis, domain, "mesh", raw=raw).graph()

@@ -15,7 +15,7 @@ from functools import cache
 from reeb_scad import api, methods
 from reeb_scad.axes import axis_index
 from reeb_scad.csg.writer import to_csg
-from reeb_scad.errors import Diagnostic, ReebScadError
+from reeb_scad.errors import Diagnostic, ReebScadError, UnsupportedError
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
@@ -148,9 +148,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--method",
-        choices=tuple(METHODS),
+        choices=(methods.AUTO, *METHODS),
         action=_Once,
-        help="; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()),
+        help="auto (default for .scad): the exact sweep when the model is boxes, else the "
+        "mesh route, saying which on the summary line; "
+        + "; ".join(f"{m.name}: {m.summary}" for m in METHODS.values()),
     )
     parser.add_argument(
         "--domain",
@@ -253,8 +255,9 @@ def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> N
     mesh_input = is_mesh_file(args.model)
     readers = [m.name for m in METHODS.values() if m.reads_meshes]
     if args.method is None:
-        args.method = readers[0] if mesh_input else "sweep"
-    method = METHODS[args.method]
+        args.method = readers[0] if mesh_input else methods.AUTO
+    # auto is checked as the sweep it takes for boxes; --trace on a meshed model, when run
+    method = METHODS["sweep" if args.method == methods.AUTO else args.method]
     if args.domain is None:
         args.domain = method.domains[0]
     if mesh_input and not method.reads_meshes:
@@ -306,7 +309,8 @@ def _run(args: argparse.Namespace) -> int:
     with _stage("evaluating the program"):
         model = api.parse(text, name, **options)
     del text
-    if args.csg is None and args.method != "mesh" and not args.compare:
+    meshed = args.method == "mesh" or (args.method == methods.AUTO and model.curved is not None)
+    if args.csg is None and not meshed and not args.compare:
         model = dataclasses.replace(model, tree=None)  # only --csg and meshing read the tree
     if not _report(model.warnings, args.strict):
         return 1
@@ -326,8 +330,11 @@ def _run(args: argparse.Namespace) -> int:
             f"{len(model)} boxes may take minutes (the sweep takes seconds)",
             file=sys.stderr,
         )
-    stage = "sweeping" if args.method == "sweep" else f"running --method {args.method}"
-    with _stage(stage) if args.method != "sweep" else contextlib.nullcontext():
+    if args.trace and meshed:
+        route = methods.choose(model)[1]
+        raise UnsupportedError(f"--trace follows the solid sweep; this model is meshed ({route})")
+    stage = "meshing and computing the Reeb graph" if meshed else f"running --method {args.method}"
+    with _stage(stage) if meshed or args.method == "naive" else contextlib.nullcontext():
         result = methods.run(
             model,
             axis,
@@ -345,9 +352,15 @@ def _run(args: argparse.Namespace) -> int:
 
         sys.stdout.write(format_trace(result.steps, axis, f"{args.model}: sweep"))
     csg = [(args.csg, to_csg(model.tree).encode())] if args.csg is not None else []
-    return _write(
-        args, graph, f"{len(model)} boxes", lambda: _picture(args, graph, model=model), csg
-    )
+    if meshed:
+        from reeb_scad.mesh.meshing import mesh_model
+
+        mesh = mesh_model(model).mesh
+        size = f"{len(mesh.triangles)} triangles"
+        picture = lambda: _picture(args, graph, mesh=mesh)  # noqa: E731
+    else:
+        size, picture = f"{len(model)} boxes", lambda: _picture(args, graph, model=model)
+    return _write(args, graph, size, picture, csg, route=result.route)
 
 
 def _mesh_warnings(mesh, name: str) -> list[Diagnostic]:
@@ -386,7 +399,7 @@ def _picture(args: argparse.Namespace, graph, model=None, mesh=None):
     return pictures.mesh_and_graph(mesh, graph, axis, args.model)
 
 
-def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> int:
+def _write(args: argparse.Namespace, graph, size: str, picture, outputs=(), route="") -> int:
     picture = cache(picture)  # drawn once, for --png and --svg alike
     with _stage("drawing and writing the outputs"):
         outputs = [
@@ -400,8 +413,10 @@ def _write(args: argparse.Namespace, graph, size: str, picture, outputs=()) -> i
         if outputs:
             write_outputs(outputs, sys.stdout.buffer, inputs=(args.model,))
     if not outputs and not args.trace:
-        method = args.method + (" --raw" if args.raw else "")
-        title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, method {method})"
+        method = f"method {args.method}" + (" --raw" if args.raw else "")
+        if route:
+            method = f"{method}, {route}"
+        title = f"{args.model}: {size}; Reeb graph of {args.axis} ({args.domain}, {method})"
         sys.stdout.write(summary(graph, title))
     return 0
 

@@ -71,6 +71,7 @@ class MethodResult:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     keep_regular: bool = False
     steps: list = field(default_factory=list)
+    route: str = ""  # with method "auto": the method it took, and why
 
     def graph(self) -> nx.MultiDiGraph:
         """The user-facing graph (:func:`~reeb_scad.graph.build_graph`), with the
@@ -83,6 +84,8 @@ class MethodResult:
             keep_regular=self.keep_regular,
         )
         graph.graph["warnings"] = list(self.diagnostics)
+        if self.route:
+            graph.graph["route"] = self.route
         return graph
 
 
@@ -129,7 +132,7 @@ def run(
     subject,
     axis: str | int = "z",
     domain: str | None = None,
-    method: str = "sweep",
+    method: str = "auto",
     *,
     raw: bool = False,
     trace: bool = False,
@@ -139,19 +142,58 @@ def run(
     """Run ``method`` on a :class:`~reeb_scad.model.Model` (or, for a method that
     reads meshes, a :class:`~reeb_scad.mesh.surface.TriangleMesh`).
 
+    ``"auto"`` takes the exact sweep for a model of boxes and the mesh method
+    otherwise (:func:`choose`), in the solid domain unless told; the result's
+    ``route`` says which, and why.
+
     Raises :class:`ValueError` for an unknown method, axis or domain, or an
     option the method does not take.
     """
+    route = ""
+    if method == AUTO:
+        method, route = choose(subject)
+        if trace and method != "sweep":
+            raise ValueError(f"trace=True follows the solid sweep; this model is meshed ({route})")
+        domain = domain or "solid"
     entry, domain = resolve(method, domain, raw=raw, trace=trace)
     options = Options(raw, trace, trace_labels, progress)
     with paused_gc():  # results are large and acyclic: collections would only slow them
-        return entry.compute(subject, axis_index(axis), domain, options)
+        result = entry.compute(subject, axis_index(axis), domain, options)
+    result.route = route
+    return result
+
+
+#: The default method: the exact sweep where the model is boxes, else the mesh route.
+AUTO = "auto"
+
+
+def choose(subject) -> tuple[str, str]:
+    """The method ``auto`` takes for a model, and why, as the summary line says it.
+
+    >>> from reeb_scad.api import parse
+    >>> choose(parse("cube(1);"))
+    ('sweep', 'sweep: boxes only')
+    >>> choose(parse("translate([1, 0, 0])\\n  sphere(1);", "ball.scad"))
+    ('mesh', 'mesh: sphere() at ball.scad:2:3')
+    """
+    if not isinstance(subject, Model):
+        return "mesh", "mesh: a mesh file"
+    if subject.curved is None:
+        return "sweep", "sweep: boxes only"
+    return "mesh", f"mesh: {not_a_box(subject.curved)}"
+
+
+def not_a_box(error) -> str:
+    """``"cylinder() at model.scad:12:3"``: the node an UnsupportedError names, and where."""
+    what = error.message.split(" ", 1)[0]
+    where = error.pos if error.pos is not None else error.file
+    return f"{what} at {where}" if where is not None else what
 
 
 def resolve(method: str, domain: str | None, *, raw=False, trace=False) -> tuple[Method, str]:
     """The method's entry and the domain it runs in; :class:`ValueError` if they do not fit."""
     if method not in METHODS:
-        raise ValueError(f"method must be one of {tuple(METHODS)}, not {method!r}")
+        raise ValueError(f"method must be one of {(AUTO, *METHODS)}, not {method!r}")
     entry = METHODS[method]
     domain = entry.domains[0] if domain is None else domain
     if domain not in DOMAINS:
@@ -188,7 +230,21 @@ def contact_warnings(model: Model, axis: int) -> list[Diagnostic]:
     return [_contact_warning(model, c, axis) for c in weak_contacts(model, axis)]
 
 
+def _boxes_only(model: Model, method: str) -> None:
+    """A method that reads boxes, on a model that is not only boxes: the error naming
+    the first node that is not."""
+    if model.curved is not None:
+        error = model.curved
+        raise type(error)(
+            f"{error.message} (--method {method} reads boxes only; the default, --method "
+            "auto, meshes this model)",
+            error.pos,
+            error.file,
+        )
+
+
 def _sweep(model: Model, axis: int, domain: str, options: Options) -> MethodResult:
+    _boxes_only(model, "sweep")
     if domain == "solid":
         from reeb_scad.sweep.solid import sweep_solid
 
@@ -213,20 +269,28 @@ def _sweep(model: Model, axis: int, domain: str, options: Options) -> MethodResu
 def _naive(model: Model, axis: int, domain: str, options: Options) -> MethodResult:
     from reeb_scad.sweep.naive import naive_reeb
 
+    _boxes_only(model, "naive")
     return MethodResult(naive_reeb(model.boxes, axis), axis, domain, "naive")
 
 
 def _mesh(subject, axis: int, domain: str, options: Options) -> MethodResult:
     from reeb_scad.mesh.ascending import ascending_paths
 
+    diagnostics = []
     if isinstance(subject, Model):
         from reeb_scad.mesh.meshing import mesh_model
 
-        subject = mesh_model(subject).mesh
+        meshed = mesh_model(subject)
+        subject, diagnostics = meshed.mesh, list(meshed.warnings)
+    if domain == "solid":
+        from reeb_scad.mesh.slabs import slab_graphs
+
+        _, raw = slab_graphs(subject, axis)
+        return MethodResult(raw, axis, domain, "mesh", diagnostics)
     raw, _ = ascending_paths(subject, subject.vertices[:, axis])
     if options.raw:
-        return MethodResult(raw, axis, domain, "mesh-raw", keep_regular=True)
-    return MethodResult(contract_flat_arcs(raw), axis, domain, "mesh")
+        return MethodResult(raw, axis, domain, "mesh-raw", diagnostics, keep_regular=True)
+    return MethodResult(contract_flat_arcs(raw), axis, domain, "mesh", diagnostics)
 
 
 def _contact_warning(model: Model, contact, axis: int) -> Diagnostic:
@@ -302,7 +366,7 @@ METHODS: Mapping[str, Method] = MappingProxyType(
             Method(
                 "sweep",
                 ("solid", "surface"),
-                "the exact sweep (default for .scad)",
+                "the exact sweep, for models of boxes (what auto takes for them)",
                 _sweep,
                 (Variant("sweep", "sweep", "solid"), Variant("surface sweep", "sweep", "surface")),
                 options={"trace": ("solid",)},
@@ -319,9 +383,10 @@ METHODS: Mapping[str, Method] = MappingProxyType(
             ),
             Method(
                 "mesh",
-                ("surface",),
-                "mesh the union with manifold3d and run ascending paths (default for mesh "
-                "files; implies --domain surface)",
+                ("surface", "solid"),
+                "mesh the model with manifold3d as OpenSCAD tessellates it; the surface graph "
+                "by ascending paths, the solid graph from cross-sections between critical "
+                "heights (default for mesh files, in the surface domain)",
                 _mesh,
                 (
                     Variant("mesh", "mesh", "surface"),

@@ -9,7 +9,7 @@ import numpy as np
 
 from reeb_scad.axes import AXES
 from reeb_scad.contacts import Contacts, touching_pairs
-from reeb_scad.errors import Diagnostic, SourcePos
+from reeb_scad.errors import Diagnostic, SourcePos, UnsupportedError
 
 __all__ = ["AXES", "Model", "as_boxes"]
 
@@ -22,7 +22,9 @@ class Model:
     (``None`` for boxes given as an array); ``warnings`` are what evaluation
     reported; ``tree`` is the program's CSG tree
     (:class:`~reeb_scad.csg.tree.Node`) and ``echoes`` its ``ECHO:`` lines,
-    where the model came from a program.  What is derived from the boxes
+    where the model came from a program.  A tree that is not only boxes
+    (a cylinder, a turn by 45 degrees) has no boxes; ``curved`` is then the
+    error that names its first such node, and the model is meshed.  What is derived from the boxes
     alone is computed once and kept on the model: :attr:`contacts`, and
     whatever a method files in :attr:`derived` (such as the edge and corner
     contacts along an axis).
@@ -42,6 +44,7 @@ class Model:
     file: str | None = None
     tree: object = field(default=None, repr=False, compare=False)
     echoes: tuple[str, ...] = field(default=(), repr=False, compare=False)
+    curved: UnsupportedError | None = field(default=None, repr=False, compare=False)
     derived: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:

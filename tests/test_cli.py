@@ -30,7 +30,7 @@ def test_summary_on_stdout(torus):
     done = run(torus, "--axis", "y")
     assert done.returncode == 0 and done.stderr == ""
     lines = done.stdout.splitlines()
-    assert lines[0] == f"{torus}: 4 boxes; Reeb graph of y (solid, method sweep)"
+    assert lines[0] == f"{torus}: 4 boxes; Reeb graph of y (solid, method auto, sweep: boxes only)"
     assert lines[2].split() == ["0", "min", "0", "0", "1", "(0,", "0,", "0)"]
     assert lines[3].split()[:5] == ["1", "split", "4", "1", "2"]
     assert lines[-1] == "4 nodes (1 min, 1 max, 1 join, 1 split), 4 arcs, 1 loop, 1 component"
@@ -81,8 +81,8 @@ def test_several_outputs_at_once(torus, tmp_path):
     "source, message",
     [
         (
-            "cube();\nsphere(2);\n",
-            ":2:1: error: sphere() is not a box; the exact sweep reads cubes under booleans",
+            "cube();\npolyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]]);\n",
+            ":2:1: error: polyhedron() is not a closed surface",
         ),
         ("cube(1,);", ":1:8: error: syntax error: unexpected ')'"),
         ("", ": error: the model has no geometry"),
@@ -142,7 +142,7 @@ def test_errors_leave_existing_outputs_untouched(tmp_path):
     out = tmp_path / "out.json"
     out.write_text("precious")
     bad = tmp_path / "bad.scad"
-    bad.write_text("cube(); sphere();")
+    bad.write_text("cube(); polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 2]]);")
     assert run(bad, "--json", out).returncode == 1
     assert out.read_text() == "precious"
     new = tmp_path / "new.dot"
@@ -267,7 +267,7 @@ def test_bad_mesh_files(tmp_path):
 
 def test_usage_errors_for_mesh_options(torus):
     assert run(torus, "--raw").returncode == 2
-    assert run(torus, "--method", "mesh", "--domain", "solid").returncode == 2
+    assert run(torus, "--method", "mesh", "--domain", "solid", "--raw").returncode == 2
     assert run(torus, "--compare", "--json", "-").returncode == 2
 
 
@@ -304,7 +304,7 @@ def test_surface_domain_of_the_sweep(models_dir):
         ("max", 2, 0),
     ]
     text = run(models_dir / "cup.scad", "--domain", "surface").stdout
-    assert "(surface, method sweep)" in text and "2 min, 2 max" in text
+    assert "(surface, method auto, sweep: boxes only)" in text and "2 min, 2 max" in text
     assert run(models_dir / "cup.scad", "--domain", "surface", "--method", "naive").returncode == 2
     assert run(models_dir / "cup.scad", "--domain", "surface", "--trace").returncode == 2
 

@@ -22,8 +22,7 @@ from reeb_scad.readwrite import write_outputs
     [
         ("cube(1", ScadSyntaxError),
         ("cube(1);;)", ScadSyntaxError),
-        ("sphere(1);", UnsupportedError),
-        ("rotate(30) cube(1);", UnsupportedError),
+        ('surface(file = "map.png");', UnsupportedError),
         ("assert(false);", ScadRuntimeError),
         ("cube(1e999);", BadValueError),
         ("cube(0);", BadValueError),
@@ -31,7 +30,7 @@ from reeb_scad.readwrite import write_outputs
 )
 def test_each_kind_of_bad_program(source, kind):
     with pytest.raises(kind) as caught:
-        reeb_scad.parse(source, "m.scad")
+        reeb_scad.reeb_graph(reeb_scad.parse(source, "m.scad"))
     assert isinstance(caught.value, ReebScadError)
     assert str(caught.value).startswith("m.scad:")
 

@@ -34,7 +34,12 @@ def test_the_table_is_consistent():
 @pytest.mark.parametrize(
     "method, domain, options, message",
     [
-        ("magic", None, {}, "method must be one of ('sweep', 'naive', 'mesh'), not 'magic'"),
+        (
+            "magic",
+            None,
+            {},
+            "method must be one of ('auto', 'sweep', 'naive', 'mesh'), not 'magic'",
+        ),
         ("sweep", "volume", {}, "domain must be one of"),
         ("naive", "surface", {}, "method 'naive' computes the solid domain only"),
         ("sweep", None, {"raw": True}, "raw=True applies to method='mesh' only"),

@@ -29,7 +29,11 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         raise InputFileError("cannot read the file: No such file or directory", file=name)
     kind = Path(path).suffix.lower().lstrip(".").upper()
     if kind == "OFF":
-        check_off_counts(Path(path).read_bytes(), name)
+        data = Path(path).read_bytes()
+        check_off_counts(data, name)
+        read = read_off(data)
+        if read is not None:
+            return _closed_mesh(*read, name)
     try:
         loaded = trimesh.load(name, force="mesh", process=False)
     except Exception:  # trimesh raises many kinds on malformed files, none of them ours
@@ -38,6 +42,16 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         ) from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
         raise InputFileError("the file holds no triangles", file=name)
+    return _closed_mesh(loaded.vertices, loaded.faces, name, kind)
+
+
+def _closed_mesh(vertices, faces, name: str, kind: str = "OFF") -> TriangleMesh:
+    """Vertices and triangles read from a file, merged and validated as a closed mesh."""
+    import trimesh
+
+    if not len(faces):
+        raise InputFileError("the file holds no triangles", file=name)
+    loaded = trimesh.Trimesh(vertices, faces, process=False)
     if not np.isfinite(loaded.vertices).all():
         raise InputFileError("the mesh has vertices that are not finite numbers", file=name)
     if np.abs(loaded.vertices).max() < _MERGE_REACH:
@@ -55,6 +69,41 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         return validated_mesh(vertices, faces, "the mesh")
     except ReebScadError as exc:
         raise type(exc)(exc.message, file=name) from None
+
+
+def read_off(data: bytes) -> tuple[np.ndarray, np.ndarray] | None:
+    """Vertices and triangles of an OFF file of one element per line, as OpenSCAD writes
+    it, its polygons triangulated in their planes; ``None`` for any other layout.
+
+    trimesh's reader fails on faces of more than four vertices, which
+    OpenSCAD writes for every flat face of a curved solid.
+
+    >>> square = b"OFF\\n4 1 0\\n0 0 0\\n1 0 0\\n1 1 0\\n0 1 0\\n4 0 1 2 3\\n"
+    >>> vertices, triangles = read_off(square)
+    >>> triangles.tolist()
+    [[0, 1, 2], [2, 3, 0]]
+    """
+    from reeb_scad.mesh.shapes import triangulate_face
+
+    lines = [line.split(b"#", 1)[0].split() for line in data.splitlines()]
+    lines = [line for line in lines if line]
+    if not lines or lines[0][0] != b"OFF" or (len(lines) < 2 and len(lines[0]) < 3):
+        return None
+    counts, body = (lines[0][1:], lines[1:]) if len(lines[0]) > 1 else (lines[1], lines[2:])
+    try:
+        nv, nf = int(counts[0]), int(counts[1])
+        vertices = np.array([[float(x) for x in line[:3]] for line in body[:nv]], float)
+        faces = [[int(x) for x in line[1 : 1 + int(line[0])]] for line in body[nv : nv + nf]]
+    except (IndexError, ValueError):
+        return None
+    if vertices.shape != (nv, 3) or len(faces) != nf:
+        return None
+    if any(not 0 <= i < nv for face in faces for i in face):
+        return None
+    triangles = []
+    for face in faces:
+        triangles.extend(triangulate_face(vertices, face))
+    return vertices, np.array(triangles, np.int64).reshape(-1, 3)
 
 
 def check_off_counts(data: bytes, name: str) -> None:

@@ -9,15 +9,23 @@ mesh method is a second opinion on the booleans, not a copy of them.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
-from reeb_scad.csg.boxes import REACH
 from reeb_scad.csg.tree import IDENTITY, UNIONS, Node
-from reeb_scad.errors import UnsupportedError
+from reeb_scad.errors import BadValueError, Diagnostic, UnsupportedError
+from reeb_scad.mesh import extrusion
+from reeb_scad.mesh.planar import PLANAR, cross_section
+from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
 from reeb_scad.values import add, divide, multiply, to_float
+
+#: Nodes that make 3D geometry from nothing or from 2D children.
+SOLIDS = frozenset(
+    {"cube", "sphere", "cylinder", "polyhedron", "surface", "linear_extrude", "rotate_extrude"}
+)
 
 
 @dataclass(frozen=True)
@@ -25,6 +33,7 @@ class Meshed:
     mesh: TriangleMesh
     volume: float
     parts: int  # connected components of the surface
+    warnings: tuple[Diagnostic, ...] = ()  # what meshing skipped, as OpenSCAD warns of it
 
 
 def mesh_boxes(boxes: np.ndarray) -> Meshed:
@@ -40,8 +49,15 @@ def mesh_boxes(boxes: np.ndarray) -> Meshed:
     return _meshed(union, "the union's mesh")
 
 
-def mesh_tree(tree: Node) -> Meshed:
-    """The boundary of what a CSG tree of cubes evaluates to, by manifold3d's booleans.
+def mesh_tree(tree: Node, file: str | None = None) -> Meshed:
+    """The boundary of what a CSG tree evaluates to, meshed as OpenSCAD 2021.01 meshes it.
+
+    Every geometric node is read (:class:`_Mesher`): cubes exactly, curved
+    primitives with OpenSCAD's tessellation, 2D subtrees as cross-sections
+    (:mod:`reeb_scad.mesh.planar`), booleans, hulls and Minkowski sums by
+    manifold3d.  What OpenSCAD warns of and skips (a 2D child of a 3D
+    operation) is warned of and skipped; a model with no 3D geometry is an
+    error, as OpenSCAD's export refuses it.
 
     Examples
     --------
@@ -50,19 +66,35 @@ def mesh_tree(tree: Node) -> Meshed:
     >>> meshed = mesh_tree(tree)
     >>> meshed.volume, meshed.parts, meshed.mesh.euler_characteristic()
     (24.0, 1, 0)
+    >>> ball = mesh_tree(parse_tree("sphere(1, $fn=8);").tree)
+    >>> len(ball.mesh.vertices), round(ball.volume, 4)  # 4 rings of 8
+    (32, 3.229)
     """
-    from manifold3d import Manifold
-
-    solid = _manifold(tree, IDENTITY)
-    return _meshed(solid if solid is not None else Manifold(), "the CSG tree's mesh")
+    mesher = _Mesher(file)
+    if mesher.dimension(tree) == 2:
+        raise BadValueError(
+            "the model is 2D: a Reeb graph needs a 3D object (OpenSCAD: \"Current top level "
+            "object is not a 3D object\")",
+            file=file,
+        )
+    solid = mesher.solid(tree, IDENTITY)
+    if solid is None or solid.is_empty():
+        raise BadValueError(
+            "the model is empty: it has no 3D geometry (OpenSCAD: \"Current top level object "
+            "is empty\")",
+            file=file,
+        )
+    meshed = _meshed(solid, "the CSG tree's mesh")
+    return dataclasses.replace(meshed, warnings=tuple(mesher.warnings))
 
 
 def mesh_model(model) -> Meshed:
-    """The model's mesh, made once: from its tree where the tree cuts or turns, else its boxes."""
+    """The model's mesh, made once: from its tree where the tree is not only a union of
+    boxes, else from its boxes."""
     if "mesh" not in model.derived:
         tree = model.tree
-        if tree is not None and _cuts_or_turns(tree):
-            model.derived["mesh"] = mesh_tree(tree)
+        if tree is not None and (model.curved is not None or _cuts_or_turns(tree)):
+            model.derived["mesh"] = mesh_tree(tree, model.file)
         else:
             model.derived["mesh"] = mesh_boxes(model.boxes)
     return model.derived["mesh"]
@@ -107,51 +139,178 @@ def _cube(vertices: np.ndarray, mirrored: bool):
     return Manifold(Mesh64(np.ascontiguousarray(vertices, np.float64), faces.copy()))
 
 
-def _manifold(node: Node, matrix):
-    """The node's solid as a Manifold, or None where OpenSCAD has no geometry (skipped).
+class _Mesher:
+    """Walks a CSG tree to manifold3d solids (3D) and cross-sections (2D).
 
-    ``matrix`` is the exact product of the transforms above; each cube's
-    corners go through it exactly and are rounded once, as the exact route
-    rounds them, so that both meshes meet where the exact solids meet.
+    A node's dimension is its first child's that has one, as OpenSCAD
+    decides it; children of the other dimension are warned of and skipped.
+    ``matrix`` is the exact product of the transforms above a 3D node: a
+    cube's corners go through it exactly and are rounded once, as the exact
+    route rounds them, so that both meshes meet where the exact solids meet;
+    other primitives are made in their own frame and moved by its rounding.
     """
-    from manifold3d import Manifold, OpType
 
-    if node.modifier == "%":
+    def __init__(self, file: str | None) -> None:
+        self.file = file
+        self.warnings: list[Diagnostic] = []
+        self._dimensions: dict[int, int | None] = {}
+
+    def dimension(self, node: Node) -> int | None:
+        """2 or 3 for the geometry the node makes, ``None`` for none at all."""
+        key = id(node)
+        if key not in self._dimensions:
+            self._dimensions[key] = self._dimension(node)
+        return self._dimensions[key]
+
+    def _dimension(self, node: Node) -> int | None:
+        name = node.name
+        if name in PLANAR:
+            return 2
+        if name in SOLIDS:
+            return 3
+        if name == "import":
+            return 2 if str(node.param("file")).lower().endswith(IMPORTS_2D) else 3
+        for child in node.children:
+            found = self.dimension(child)
+            if found is not None:
+                return found
         return None
-    name = node.name
-    if name == "cube":
-        size = node.param("size")
-        if min(size) <= 0:
-            return Manifold()
-        low = [divide(-s, 2) for s in size] if node.param("center") else [0, 0, 0]
-        corners = [
-            [_row(matrix, i, [lo + s * c for lo, s, c in zip(low, size, corner)]) for i in range(3)]
-            for corner in _CORNERS.tolist()
-        ]
-        turn = np.array([[float(e) for e in row[:3]] for row in matrix[:3]])
-        return _cube(np.array(corners, np.float64), np.linalg.det(turn) < 0)
-    if name == "multmatrix":
-        m = node.param("m")
-        floats = np.array(m, dtype=np.float64)
-        if not np.isfinite(floats).all() or np.linalg.det(floats[:3, :3]) == 0:
+
+    def parts(self, node: Node, dimension: int, matrix=IDENTITY) -> list:
+        """The children's geometry, those of the node's own dimension; others warned of."""
+        found = []
+        mixed = False
+        for child in node.children:
+            if child.modifier == "%":
+                continue
+            own = self.dimension(child)
+            if own is None:
+                continue
+            if own != dimension:
+                mixed = True
+                message = f"Ignoring {own}D child object for {dimension}D operation"
+                self._warn(message, child.pos or node.pos)
+                continue
+            part = self.solid(child, matrix) if dimension == 3 else cross_section(self, child)
+            if part is not None:
+                found.append(part)
+        if mixed and node.name in UNIONS:
+            self._warn("Mixing 2D and 3D objects is not supported", node.pos)
+        return found
+
+    def united(self, node: Node, dimension: int, matrix=IDENTITY):
+        """The union of the children of the node's dimension, ``None`` when there are none."""
+        from manifold3d import CrossSection, Manifold, OpType
+
+        parts = self.parts(node, dimension, matrix)
+        if not parts:
             return None
-        return _united(node, _product(matrix, m))
-    if name in UNIONS:
-        return _united(node, matrix)
-    if name == "resize":
-        return _resized(node, matrix)
-    parts = [p for p in (_manifold(child, matrix) for child in node.children) if p is not None]
-    if not parts:
-        return None
-    if name == "hull":
-        return Manifold.batch_hull(parts)
-    if name == "difference":
         if len(parts) == 1:
             return parts[0]
-        return parts[0] - Manifold.batch_boolean(parts[1:], OpType.Add)
-    if name == "intersection":
-        return Manifold.batch_boolean(parts, OpType.Intersect)
-    raise UnsupportedError(f"{node.call or name}() is not a box; {REACH}", node.pos)
+        kind = Manifold if dimension == 3 else CrossSection
+        return kind.batch_boolean(parts, OpType.Add)
+
+    def solid(self, node: Node, matrix):
+        """The node's 3D geometry as a Manifold, or ``None`` where it has none."""
+        from manifold3d import Manifold, OpType
+
+        if node.modifier == "%":
+            return None
+        name = node.name
+        if name == "cube":
+            return _box(node, matrix)
+        if name == "multmatrix":
+            m = node.param("m")
+            floats = np.array(m, dtype=np.float64)
+            if not np.isfinite(floats).all() or np.linalg.det(floats[:3, :3]) == 0:
+                return None
+            return self.united(node, 3, _product(matrix, m))
+        if name in UNIONS:
+            return self.united(node, 3, matrix)
+        if name == "resize":
+            return self._resized(node, matrix)
+        if name in PRIMITIVES:
+            local = PRIMITIVES[name](self, node)
+            return None if local is None else local.transform(_affine(matrix))
+        if name in ("linear_extrude", "rotate_extrude"):
+            if node.param("file") is not None:
+                raise UnsupportedError(
+                    f"{name}(file=...) reads a DXF file, which reeb-scad does not", node.pos
+                )
+            shape = self.united(node, 2)
+            if shape is None or shape.is_empty():
+                return None
+            extrude = extrusion.linear if name == "linear_extrude" else extrusion.rotational
+            local = extrude(node, shape, self._warn)
+            return None if local is None else local.transform(_affine(matrix))
+        parts = self.parts(node, 3, matrix)
+        if not parts:
+            return None
+        if name == "hull":
+            return Manifold.batch_hull(parts)
+        if name == "difference":
+            if len(parts) == 1:
+                return parts[0]
+            return parts[0] - Manifold.batch_boolean(parts[1:], OpType.Add)
+        if name == "intersection":
+            return Manifold.batch_boolean(parts, OpType.Intersect)
+        if name == "minkowski":
+            return _minkowski(parts)
+        raise UnsupportedError(f"{node.call or name}() cannot be meshed", node.pos)
+
+    def _resized(self, node: Node, matrix):
+        """OpenSCAD's resize: scale about the origin, new size over old, ``auto`` by the largest.
+
+        The children are meshed where they are, the scale is found from their
+        bounding box, and they are meshed again under it.
+        """
+        inner = self.united(node, 3)
+        if inner is None or inner.is_empty():
+            return inner
+        box = inner.bounding_box()
+        size = [box[a + 3] - box[a] for a in range(3)]
+        newsize = [float(s) for s in node.param("newsize")]
+        auto = node.param("auto")
+        largest = max(range(3), key=lambda a: (newsize[a], -a))
+        factors = [newsize[a] / size[a] if newsize[a] > 0 and size[a] else 1.0 for a in range(3)]
+        scale = [
+            factors[a] if not auto[a] or newsize[a] > 0 else factors[largest] for a in range(3)
+        ]
+        scaled = ((scale[0], 0, 0, 0), (0, scale[1], 0, 0), (0, 0, scale[2], 0), (0, 0, 0, 1))
+        return self.united(node, 3, _product(matrix, scaled))
+
+    def _warn(self, message: str, pos) -> None:
+        self.warnings.append(Diagnostic(message, pos, self.file))
+
+
+def _box(node: Node, matrix):
+    """A cube, its corners moved by the exact matrix and rounded once."""
+    from manifold3d import Manifold
+
+    size = node.param("size")
+    if min(size) <= 0:
+        return Manifold()
+    low = [divide(-s, 2) for s in size] if node.param("center") else [0, 0, 0]
+    corners = [
+        [_row(matrix, i, [lo + s * c for lo, s, c in zip(low, size, corner)]) for i in range(3)]
+        for corner in _CORNERS.tolist()
+    ]
+    turn = np.array([[float(e) for e in row[:3]] for row in matrix[:3]])
+    return _cube(np.array(corners, np.float64), np.linalg.det(turn) < 0)
+
+
+def _minkowski(parts):
+    total = parts[0]
+    for other in parts[1:]:
+        if total.is_empty() or other.is_empty():
+            continue
+        total = total.minkowski_sum(other)
+    return total
+
+
+def _affine(matrix) -> np.ndarray:
+    """The top three rows of an exact 4x4 matrix, rounded: manifold3d's 3x4 transform."""
+    return np.array([[to_float(e) for e in row] for row in matrix[:3]], np.float64)
 
 
 def _row(matrix, i: int, point) -> float:
@@ -175,34 +334,3 @@ def _sum(terms):
     for term in terms:
         total = add(total, term)
     return total
-
-
-def _united(node: Node, matrix):
-    from manifold3d import Manifold, OpType
-
-    parts = [p for p in (_manifold(child, matrix) for child in node.children) if p is not None]
-    if not parts:
-        return None
-    return parts[0] if len(parts) == 1 else Manifold.batch_boolean(parts, OpType.Add)
-
-
-def _resized(node: Node, matrix):
-    """OpenSCAD's resize: scale about the origin, new size over old, ``auto`` by the largest.
-
-    The children are meshed where they are, the scale is found from their
-    bounding box, and they are meshed again under it.
-    """
-    inner = _united(node, IDENTITY)
-    if inner is None or inner.is_empty():
-        return inner
-    box = inner.bounding_box()
-    size = [box[a + 3] - box[a] for a in range(3)]
-    newsize = [float(s) for s in node.param("newsize")]
-    auto = node.param("auto")
-    largest = max(range(3), key=lambda a: (newsize[a], -a))
-    factors = [newsize[a] / size[a] if newsize[a] > 0 and size[a] else 1.0 for a in range(3)]
-    scale = [
-        factors[a] if not auto[a] or newsize[a] > 0 else factors[largest] for a in range(3)
-    ]
-    scaled = ((scale[0], 0, 0, 0), (0, scale[1], 0, 0), (0, 0, scale[2], 0), (0, 0, 0, 1))
-    return _united(node, _product(matrix, scaled))

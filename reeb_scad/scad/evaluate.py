@@ -19,9 +19,11 @@ import threading
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
+import numpy as np
+
 from reeb_scad.csg.boxes import tree_boxes
 from reeb_scad.csg.tree import Node
-from reeb_scad.errors import Diagnostic, ScadRuntimeError, ScadSyntaxError
+from reeb_scad.errors import Diagnostic, ScadRuntimeError, ScadSyntaxError, UnsupportedError
 from reeb_scad.model import Model
 from reeb_scad.scad import ast
 from reeb_scad.scad.interpreter import Interpreter
@@ -70,7 +72,14 @@ def model_of(evaluation: Evaluation, file: str | None) -> Model:
     Apart from :func:`evaluate` so that a caller done with the syntax tree
     can let it go first (for 10^6 statements, a gigabyte).
     """
-    found = _deep(lambda: tree_boxes(evaluation.tree), file)
+    try:
+        found = _deep(lambda: tree_boxes(evaluation.tree), file)
+    except UnsupportedError as exc:  # not boxes: the mesh route reads the tree
+        exc.file = exc.file or file
+        empty = np.zeros((0, 2, 3))
+        return Model(
+            empty, (), evaluation.warnings, file, evaluation.tree, evaluation.echoes, curved=exc
+        )
     boxes, sources = found.array(file)
     warnings = evaluation.warnings + tuple(found.warnings)
     return Model(boxes, sources, warnings, file, tree=evaluation.tree, echoes=evaluation.echoes)

@@ -4,6 +4,7 @@ The expected boxes of resize, hull and the empty-child rules were read off
 OpenSCAD 2021.01's .off export of the same programs.
 """
 
+import re
 from fractions import Fraction
 
 import numpy as np
@@ -138,13 +139,24 @@ def test_booleans_warn_about_what_is_flattened():
     ]
 
 
-def test_what_is_not_a_box_is_a_positioned_error():
-    with pytest.raises(UnsupportedError, match=r"m.scad:2:3: error: hull\(\) of these boxes"):
-        reeb_scad.parse("cube();\n  hull() { cube(1); translate([1, 1, 1]) cube(1); }", "m.scad")
-    with pytest.raises(UnsupportedError, match=r"m.scad:1:1: error: rotate\(\) is not made of"):
-        reeb_scad.parse("rotate(90, [1, 1, 0]) cube();", "m.scad")
-    with pytest.raises(UnsupportedError, match=r"m.scad:1:16: error: sphere\(\) is not a box"):
-        reeb_scad.parse("difference() { sphere(); cube(); }", "m.scad")
+@pytest.mark.parametrize(
+    ("source", "message"),
+    [
+        (
+            "cube();\n  hull() { cube(1); translate([1, 1, 1]) cube(1); }",
+            r"m.scad:2:3: error: hull\(\) of these boxes",
+        ),
+        ("rotate(90, [1, 1, 0]) cube();", r"m.scad:1:1: error: rotate\(\) is not made of"),
+        ("difference() { sphere(); cube(); }", r"m.scad:1:16: error: sphere\(\) is not a box"),
+    ],
+)
+def test_what_is_not_a_box_is_meshed_and_a_positioned_error_for_the_sweep(source, message):
+    model = reeb_scad.parse(source, "m.scad")
+    assert len(model) == 0 and re.match(message, str(model.curved))
+    with pytest.raises(UnsupportedError, match=message + r".*--method sweep reads boxes only"):
+        reeb_scad.reeb_graph(model, method="sweep")
+    graph = reeb_scad.reeb_graph(model)
+    assert graph.graph["method"] == "mesh" and graph.graph["route"].startswith("mesh: ")
 
 
 def test_unions_of_cubes_come_out_in_order_unchanged():

@@ -106,8 +106,9 @@ def test_sources_follow_boxes():
     ],
 )
 def test_errors(source, message):
+    """Bad programs, and (for the sweep, which reads boxes only) what is not a box."""
     with pytest.raises(ReebScadError) as caught:
-        reeb_scad.parse(source, "m.scad")
+        reeb_scad.reeb_graph(reeb_scad.parse(source, "m.scad"), method="sweep")
     assert str(caught.value).startswith(message)
 
 

@@ -129,7 +129,8 @@ def test_csg_alone_needs_no_boxes(tmp_path):
     done = run(main, "--csg", "-")
     assert done.returncode == 0
     assert done.stdout == "sphere($fn = 8, $fa = 12, $fs = 2, r = 2);\n"
-    assert run(main).returncode == 1  # but a sphere is not a box for the sweep
+    done = run(main)  # and the graph, through the mesh route
+    assert done.returncode == 0 and f"mesh: sphere() at {main}:1:10" in done.stdout
 
 
 def test_csg_round_trip_gives_the_same_graph(tmp_path):

@@ -1,0 +1,224 @@
+"""2D subtrees to manifold3d cross-sections, as OpenSCAD 2021.01 evaluates them.
+
+A 2D node (``square``, ``circle``, ``polygon``, ``offset``, ``projection``,
+``text``, ...) and the unions, booleans, hulls and transforms above it
+evaluate to one :class:`manifold3d.CrossSection` in the frame of the
+extrusion that reads it.  Polygons are read by the even-odd rule, as
+OpenSCAD reads them; circles get OpenSCAD's points
+(:mod:`reeb_scad.mesh.tessellation`).  A 2D transform is the ``x, y`` rows of
+the 4x4 matrix (OpenSCAD drops ``z``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from reeb_scad.csg.tree import UNIONS, Node
+from reeb_scad.errors import UnsupportedError
+from reeb_scad.mesh import tessellation
+from reeb_scad.values import to_float
+
+#: Nodes that make 2D geometry from nothing or from 2D children.
+PLANAR = frozenset({"square", "circle", "polygon", "text", "offset", "projection"})
+
+
+def fragments_of(node: Node, r: float) -> int:
+    """The fragments of a circle of radius ``r`` under the node's ``$fn``, ``$fs``, ``$fa``."""
+    fn, fs, fa = (to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
+    return tessellation.fragments(r, fn, fs, fa)
+
+
+def cross_section(mesher, node: Node):
+    """The node's 2D geometry as a CrossSection (``None`` where OpenSCAD has none)."""
+    from manifold3d import CrossSection, OpType
+
+    if node.modifier == "%":
+        return None
+    name = node.name
+    if name == "square":
+        size = [to_float(s) for s in node.param("size")]
+        if min(size) <= 0:
+            return CrossSection()
+        return CrossSection.square(size, bool(node.param("center")))
+    if name == "circle":
+        r = to_float(node.param("r"))
+        if not r > 0:
+            return CrossSection()
+        return CrossSection([tessellation.circle(r, fragments_of(node, r))])
+    if name == "polygon":
+        return _polygon(node)
+    if name == "text":
+        from reeb_scad.mesh.text import text_outline
+
+        return text_outline(node)
+    if name == "projection":
+        solid = mesher.united(node, 3)
+        if solid is None:
+            return None
+        flat = solid.slice(0.0) if node.param("cut") else solid.project()
+        return flat.simplify(1e-9)  # points where a cut crossed a split face
+    if name == "multmatrix":
+        inner = mesher.united(node, 2)
+        m = node.param("m")
+        affine = np.array([[to_float(m[i][j]) for j in (0, 1, 3)] for i in (0, 1)])
+        if inner is None or not np.isfinite(affine).all() or np.linalg.det(affine[:, :2]) == 0:
+            return None
+        return inner.transform(affine)
+    if name in UNIONS:
+        return mesher.united(node, 2)
+    parts = mesher.parts(node, 2)
+    if not parts:
+        return None
+    if name == "difference":
+        return (
+            parts[0]
+            if len(parts) == 1
+            else parts[0] - CrossSection.batch_boolean(parts[1:], OpType.Add)
+        )
+    if name == "intersection":
+        return CrossSection.batch_boolean(parts, OpType.Intersect)
+    if name == "hull":
+        return CrossSection.batch_hull(parts)
+    if name == "minkowski":
+        return _minkowski(node, parts)
+    if name == "offset":
+        return _offset(node, CrossSection.batch_boolean(parts, OpType.Add))
+    if name == "resize":
+        return _resized(node, CrossSection.batch_boolean(parts, OpType.Add))
+    raise UnsupportedError(f"{node.call or name}() is not supported in 2D", node.pos)
+
+
+def _polygon(node: Node):
+    from manifold3d import CrossSection
+
+    points = node.param("points")
+    if type(points) is not tuple or not points:
+        return CrossSection()
+    try:
+        array = np.array([[to_float(c) for c in p[:2]] for p in points], float)
+    except (TypeError, ValueError, IndexError):
+        return CrossSection()
+    paths = node.param("paths")
+    if type(paths) is not tuple:
+        loops = [array]
+    else:
+        loops = []
+        for path in paths:
+            indices = [int(to_float(i)) for i in path if 0 <= to_float(i) < len(array)]
+            if len(indices) >= 3:
+                loops.append(array[indices])
+    loops = [loop for loop in loops if np.isfinite(loop).all() and len(loop) >= 3]
+    return CrossSection.even_odd(loops) if loops else CrossSection()
+
+
+def _offset(node: Node, shape):
+    """``offset(r)`` rounds corners as OpenSCAD's Clipper does (:func:`_round_offset`);
+    ``delta`` keeps corners sharp or, with ``chamfer``, cuts them."""
+    from manifold3d import JoinType
+
+    if node.param("r") is not None:
+        r = to_float(node.param("r"))
+        if r == 0 or shape.is_empty():
+            return shape
+        return _round_offset(shape, r, fragments_of(node, abs(r)))
+    delta = to_float(node.param("delta"))
+    if delta == 0:
+        return shape
+    join = JoinType.Square if node.param("chamfer") else JoinType.Miter
+    return shape.offset(delta, join, 1e6)
+
+
+#: OpenSCAD hands 2D geometry to Clipper in fixed point, 2^16 steps a unit.
+_CLIPPER_SCALE = 2.0**16
+
+
+def _round_offset(shape, delta: float, n: int):
+    """The outline moved by ``delta`` with round joins, as Clipper 6 makes them for the
+    arc tolerance OpenSCAD asks, ``|delta| (1 - cos(180 / n))``.
+
+    At a convex corner the arc starts on the first edge's normal and turns by a
+    fixed step (a turn of ``steps`` of them is a full circle) as many times as
+    the corner's angle holds, rounded; then it ends on the second edge's normal.
+    A concave corner gets its point and both normals' ends; the loops that makes
+    fall away in the union by the positive rule.
+    """
+    from manifold3d import CrossSection
+
+    tolerance = min(abs(delta) * (1 - math.cos(math.pi / n)), abs(delta) * 0.25)
+    steps = math.pi / math.acos(1 - tolerance / abs(delta))
+    steps = min(steps, abs(delta) * _CLIPPER_SCALE * math.pi)
+    step_sin, step_cos = math.sin(2 * math.pi / steps), math.cos(2 * math.pi / steps)
+    if delta < 0:
+        step_sin = -step_sin
+    per_radian = steps / (2 * math.pi)
+    paths = []
+    for contour in shape.to_polygons():
+        points = np.asarray(contour, float)
+        if len(points) < 3:
+            continue
+        edges = np.roll(points, -1, axis=0) - points
+        lengths = np.hypot(edges[:, 0], edges[:, 1])
+        normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / lengths[:, None]
+        out = []
+        for j in range(len(points)):
+            k = j - 1
+            nk, nj, p = normals[k], normals[j], points[j]
+            sin_a = nk[0] * nj[1] - nj[0] * nk[1]
+            cos_a = nk[0] * nj[0] + nk[1] * nj[1]
+            if abs(sin_a * delta * _CLIPPER_SCALE) < 1.0 and cos_a > 0:
+                out.append(p + nk * delta)
+                continue
+            sin_a = max(-1.0, min(1.0, sin_a))
+            if sin_a * delta < 0:
+                out += [p + nk * delta, p, p + nj * delta]
+                continue
+            count = max(int(_round_half_away(per_radian * abs(math.atan2(sin_a, cos_a)))), 1)
+            x, y = nk
+            for _ in range(count):
+                out.append(p + np.array([x, y]) * delta)
+                x, y = x * step_cos - step_sin * y, x * step_sin + y * step_cos
+            out.append(p + nj * delta)
+        paths.append(np.array(out))
+    return CrossSection(paths) if paths else CrossSection()
+
+
+def _round_half_away(x: float) -> float:
+    return math.floor(x + 0.5) if x >= 0 else -math.floor(-x + 0.5)
+
+
+def _minkowski(node: Node, parts):
+    """The Minkowski sum of convex 2D shapes: the hull of the sums of their vertices."""
+    from manifold3d import CrossSection
+
+    total = parts[0]
+    for other in parts[1:]:
+        if total.is_empty() or other.is_empty():
+            continue
+        if not (_is_convex(total) and _is_convex(other)):
+            raise UnsupportedError(
+                f"{node.call or 'minkowski'}() of 2D shapes that are not convex is not supported",
+                node.pos,
+            )
+        a = np.concatenate(total.to_polygons())
+        b = np.concatenate(other.to_polygons())
+        total = CrossSection.hull_points((a[:, None, :] + b[None, :, :]).reshape(-1, 2))
+    return total
+
+
+def _is_convex(shape) -> bool:
+    return abs(shape.hull().area() - shape.area()) <= 1e-9 * max(shape.hull().area(), 1.0)
+
+
+def _resized(node: Node, shape):
+    if shape.is_empty():
+        return shape
+    low_x, low_y, high_x, high_y = shape.bounds()
+    size = [high_x - low_x, high_y - low_y]
+    newsize = [to_float(s) for s in node.param("newsize")[:2]]
+    auto = node.param("auto")[:2]
+    factors = [newsize[a] / size[a] if newsize[a] > 0 and size[a] else 1.0 for a in range(2)]
+    largest = max(range(2), key=lambda a: (newsize[a], -a))
+    scale = [factors[a] if not auto[a] or newsize[a] > 0 else factors[largest] for a in range(2)]
+    return shape.scale(scale)

@@ -1,0 +1,226 @@
+"""The 3D primitives that are not boxes, as manifold3d solids in their own frame.
+
+``sphere`` and ``cylinder`` take OpenSCAD's tessellation
+(:mod:`reeb_scad.mesh.tessellation`); ``polyhedron`` takes OpenSCAD's face
+order (clockwise seen from outside); ``import`` reads STL, OFF, OBJ, PLY,
+3MF and AMF through trimesh; ``surface`` reads OpenSCAD's ``.dat`` height
+maps.  A solid that is not a closed, oriented surface is a positioned error.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from reeb_scad.csg.tree import Node
+from reeb_scad.errors import BadValueError, UnsupportedError
+from reeb_scad.mesh import tessellation
+from reeb_scad.values import to_float
+
+#: ``import`` of these files makes 2D geometry.
+IMPORTS_2D = (".dxf", ".svg")
+
+
+def manifold_of(vertices, triangles, node: Node, *, orient: bool = False):
+    """A Manifold of triangles over vertices; equal vertices are merged, and triangles
+    left with a repeated vertex dropped.  ``orient`` turns an inside-out result
+    right way out.  Not a closed oriented surface: a positioned error."""
+    from manifold3d import Manifold, Mesh64
+
+    vertices = np.asarray(vertices, np.float64).reshape(-1, 3)
+    triangles = np.asarray(triangles, np.int64).reshape(-1, 3)
+    if not len(triangles):
+        return None
+    merged, inverse = np.unique(vertices, axis=0, return_inverse=True)
+    triangles = inverse.ravel()[triangles]
+    distinct = (
+        (triangles[:, 0] != triangles[:, 1])
+        & (triangles[:, 1] != triangles[:, 2])
+        & (triangles[:, 0] != triangles[:, 2])
+    )
+    triangles = triangles[distinct]
+    if orient and _signed_volume(merged, triangles) < 0:
+        triangles = triangles[:, ::-1]
+    try:
+        solid = Manifold(Mesh64(merged, np.ascontiguousarray(triangles, np.uint64)))
+    except Exception:  # manifold3d.ManifoldError: not an oriented 2-manifold
+        raise BadValueError(
+            f"{node.call or node.name}() is not a closed surface: every edge must join "
+            "exactly two faces, in opposite directions",
+            node.pos,
+        ) from None
+    return solid
+
+
+def _signed_volume(vertices: np.ndarray, triangles: np.ndarray) -> float:
+    a, b, c = (vertices[triangles[:, i]] for i in range(3))
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6)
+
+
+def _fragment_parameters(node: Node) -> tuple[float, float, float]:
+    return tuple(to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
+
+
+def sphere(mesher, node: Node):
+    r = to_float(node.param("r"))
+    if not r > 0 or not np.isfinite(r):
+        return None
+    vertices, triangles = tessellation.sphere(
+        r, tessellation.fragments(r, *_fragment_parameters(node))
+    )
+    return manifold_of(vertices, triangles, node)
+
+
+def cylinder(mesher, node: Node):
+    h, r1, r2 = (to_float(node.param(p)) for p in ("h", "r1", "r2"))
+    if not (h > 0 and r1 >= 0 and r2 >= 0 and max(r1, r2) > 0):
+        return None
+    if not np.isfinite([h, r1, r2]).all():
+        return None
+    n = tessellation.fragments(max(r1, r2), *_fragment_parameters(node))
+    vertices, triangles = tessellation.cylinder(h, r1, r2, bool(node.param("center")), n)
+    return manifold_of(vertices, triangles, node)
+
+
+def polyhedron(mesher, node: Node):
+    """OpenSCAD's polyhedron: faces clockwise seen from outside, polygons triangulated."""
+    points, faces = node.param("points"), node.param("faces")
+    if type(points) is not tuple or type(faces) is not tuple or not points:
+        return None
+    try:
+        vertices = np.array([[to_float(c) for c in p] for p in points], float)
+    except (TypeError, ValueError):
+        raise BadValueError("polyhedron(): points must be vectors of 3 numbers", node.pos) from None
+    if vertices.ndim != 2 or vertices.shape[1] != 3 or not np.isfinite(vertices).all():
+        raise BadValueError("polyhedron(): points must be vectors of 3 numbers", node.pos)
+    triangles = []
+    for face in faces:
+        if type(face) is not tuple:
+            continue
+        loop = [int(to_float(i)) for i in face][::-1]  # counterclockwise seen from outside
+        if any(not 0 <= i < len(vertices) for i in loop):
+            raise BadValueError(
+                f"polyhedron(): a face refers to point {max(loop)}, of {len(vertices)} points",
+                node.pos,
+            )
+        triangles.extend(triangulate_face(vertices, loop))
+    return manifold_of(vertices, triangles, node, orient=True)
+
+
+def triangulate_face(vertices: np.ndarray, loop: list[int]) -> list[list[int]]:
+    """Triangles of a face (a loop of vertex indices, counterclockwise seen from the
+    side it faces), by its projection on its plane."""
+    from manifold3d import triangulate
+
+    if len(loop) < 3:
+        return []
+    if len(loop) == 3:
+        return [loop]
+    points = vertices[loop]
+    # Newell's normal, then a basis of the face's plane that keeps its orientation.
+    normal = np.cross(points, np.roll(points, -1, axis=0)).sum(axis=0)
+    length = np.linalg.norm(normal)
+    if length == 0:
+        return []
+    normal /= length
+    u = np.cross(normal, [1.0, 0, 0] if abs(normal[0]) < 0.9 else [0, 1.0, 0])
+    u /= np.linalg.norm(u)
+    w = np.cross(normal, u)
+    flat = np.column_stack([points @ u, points @ w])
+    return [[loop[i] for i in t] for t in np.asarray(triangulate([flat])).tolist()]
+
+
+def import_(mesher, node: Node):
+    """A 3D mesh file, found next to the file that imports it."""
+    import trimesh
+
+    path = _path(node)
+    if path.suffix.lower() in IMPORTS_2D:
+        raise UnsupportedError(f"import() of {path.suffix} files is not supported", node.pos)
+    if not path.is_file():
+        mesher._warn(f"Can't open import file '{path}', import() at line skipped", node.pos)
+        return None
+    try:
+        loaded = trimesh.load(str(path), force="mesh", process=False)
+    except Exception:
+        raise BadValueError(f"import(): cannot read the mesh file {path}", node.pos) from None
+    if not isinstance(loaded, trimesh.Trimesh) or not len(loaded.faces):
+        return None
+    return manifold_of(loaded.vertices, loaded.faces, node, orient=True)
+
+
+def surface(mesher, node: Node):
+    """A ``.dat`` height map: line ``r`` of numbers is ``y = r``, number ``c`` of it
+    ``x = c`` (:func:`_height_map`); ``center`` puts the grid's middle at the origin
+    and ``invert`` negates the heights."""
+    path = _path(node)
+    if path.suffix.lower() == ".png":
+        raise UnsupportedError("surface() of PNG images is not supported", node.pos)
+    try:
+        text = path.read_text()
+    except OSError:
+        mesher._warn(f"Can't open DAT file '{path}'.", node.pos)
+        return None
+    rows = []
+    for line in text.splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line:
+            try:
+                rows.append([float(x) for x in line.replace(",", " ").split()])
+            except ValueError:
+                raise BadValueError(
+                    f"surface(): {path} is not a grid of numbers", node.pos
+                ) from None
+    width = min((len(r) for r in rows), default=0)
+    if len(rows) < 2 or width < 2:
+        return None
+    grid = np.array([r[:width] for r in rows], float)
+    if node.param("invert"):
+        grid = -grid
+    vertices, triangles = _height_map(grid)
+    if node.param("center"):
+        vertices[:, 0] -= (width - 1) / 2
+        vertices[:, 1] -= (len(rows) - 1) / 2
+    return manifold_of(vertices, triangles, node, orient=True)
+
+
+def _height_map(grid: np.ndarray):
+    """A closed solid over a grid, as OpenSCAD's ``surface`` makes it: the heights on
+    top, each cell cut into four triangles at its middle (the mean of its corners),
+    on a flat base at ``min(lowest - 1, 0)``."""
+    rows, cols = grid.shape
+    base = min(grid.min() - 1, 0.0)
+    ys, xs = np.mgrid[0:rows, 0:cols]
+    top = np.column_stack([xs.ravel(), ys.ravel(), grid.ravel()]).astype(float)
+    n = rows * cols
+    index = np.arange(n).reshape(rows, cols)
+    a, b = index[:-1, :-1].ravel(), index[:-1, 1:].ravel()
+    c, d = index[1:, 1:].ravel(), index[1:, :-1].ravel()
+    middle = (top[a] + top[b] + top[c] + top[d]) / 4
+    m = 2 * n + np.arange(len(a))
+    bottom = top.copy()
+    bottom[:, 2] = base
+    vertices = np.concatenate([top, bottom, middle])
+    faces = [np.stack(t, 1) for t in ((a, b, m), (b, c, m), (c, d, m), (d, a, m))]
+    faces += [np.stack([a + n, c + n, b + n], 1), np.stack([a + n, d + n, c + n], 1)]
+    rim = np.concatenate([index[0, :], index[1:, -1], index[-1, -2::-1], index[-2:0:-1, 0]])
+    nxt = np.roll(rim, -1)
+    faces += [np.stack([rim, rim + n, nxt + n], 1), np.stack([rim, nxt + n, nxt], 1)]
+    return vertices, np.concatenate(faces)
+
+
+def _path(node: Node) -> Path:
+    name = str(node.param("file"))
+    folder = Path(node.pos.file).parent if node.pos is not None and node.pos.file else Path.cwd()
+    return folder / name
+
+
+#: The node name of each primitive, and what makes its solid.
+PRIMITIVES = {
+    "sphere": sphere,
+    "cylinder": cylinder,
+    "polyhedron": polyhedron,
+    "import": import_,
+    "surface": surface,
+}

@@ -1,0 +1,254 @@
+"""Both Reeb graphs of a closed mesh, from its cross-sections between critical heights.
+
+The mesh's critical vertices (:func:`~reeb_scad.mesh.ascending.classify`,
+ties broken by index) sit at a few heights ``H_0 < ... < H_K``.  A plane just
+above each ``H_i`` (below the next vertex height) passes no vertex, and cuts
+the surface into *slabs*, each holding one critical height.  Between two
+planes nothing changes, so:
+
+* **surface graph**: a node for each connected piece of the surface within a
+  slab (the level set at ``H_i`` up to homotopy), an arc for each contour loop
+  on a plane, from the piece below it to the piece above;
+* **solid graph**: the cross-section on a plane is a set of regions, each an
+  outer loop and the loops of its holes (found by nesting: a loop inside an
+  even number of others is an outer one).  The pieces of the surface that
+  bound one region, below or above it, are one node; each region is an arc.
+  A slab of the solid is connected through its interior exactly when its
+  boundary pieces are linked through the regions on its two planes, since a
+  closed solid's slab has no boundary but those.
+
+Regular nodes are left for :func:`~reeb_scad.graph.build_graph` to remove.
+
+>>> from reeb_scad.mesh.meshing import mesh_boxes
+>>> import numpy as np
+>>> ring = np.array([[[0, 0, 0], [3, 1, 1]], [[0, 2, 0], [3, 3, 1]],
+...                  [[0, 0, 0], [1, 3, 1]], [[2, 0, 0], [3, 3, 1]]], float)
+>>> surface, solid = slab_graphs(mesh_boxes(ring).mesh, 2)
+>>> len(surface.arcs), len(solid.arcs)   # the rim and the hole's rim, or one region
+(2, 1)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from reeb_scad.axes import plane_axes
+from reeb_scad.connectivity import label_components, ranges
+from reeb_scad.graph import RawGraph
+from reeb_scad.mesh.ascending import classify
+from reeb_scad.mesh.surface import TriangleMesh
+
+
+def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
+    """The surface and the solid Reeb graph of height ``axis`` on a closed mesh."""
+    cut = _Cut(mesh, axis)
+    loops = cut.loops()
+    below, above = cut.pieces_of(loops)
+    surface = cut.graph(np.arange(cut.component_count), below, above)
+    regions = cut.regions(loops)
+    # Pieces that bound one region, below or above it, are one node of the solid.
+    lead = np.full(regions.max(initial=-1) + 1, -1, np.int64)
+    lead[regions[::-1]] = np.arange(loops.count)[::-1]  # each region's first loop
+    pairs = np.concatenate(
+        [
+            np.column_stack([below, below[lead[regions]]]),
+            np.column_stack([above, above[lead[regions]]]),
+        ]
+    )
+    node_of = label_components(cut.component_count, pairs)
+    keep = lead[np.unique(regions)] if loops.count else np.zeros(0, np.int64)
+    solid = cut.graph(node_of, below[keep], above[keep])
+    return surface, solid
+
+
+class _Loops:
+    """Contour loops on the planes: one label per crossing of an edge and a plane."""
+
+    def __init__(self, edge, plane, label, count, segments) -> None:
+        self.edge, self.plane, self.label, self.count = edge, plane, label, count
+        self.segments = segments  # (loop, plane, (2, 2) end points) of each crossed triangle
+
+
+class _Cut:
+    """The mesh cut by one plane just above each critical height."""
+
+    def __init__(self, mesh: TriangleMesh, axis: int) -> None:
+        vertices, triangles = mesh.vertices, mesh.triangles
+        height = vertices[:, axis]
+        nv = len(vertices)
+        rank = np.empty(nv, np.int64)
+        rank[np.lexsort((np.arange(nv), height))] = np.arange(nv)
+        changes, _ = classify(mesh, rank)
+        critical = np.unique(height[changes != 2])
+        distinct = np.unique(height)
+        # Plane j: halfway from critical height j to the next vertex height.
+        after = np.searchsorted(distinct, critical, side="right")
+        has_next = after < len(distinct)
+        self.levels = critical
+        self.planes = (critical[has_next] + distinct[after[has_next]]) / 2
+        self.height = height
+        self.vertices = vertices
+        self.plane_axes = list(plane_axes(axis))
+        self.is_critical = changes != 2
+        edges = mesh.edges
+        self.endpoints = edges.endpoints
+        self.of_triangle = edges.of_triangle
+        z = height[self.endpoints]
+        self.edge_low = np.searchsorted(self.planes, z.min(axis=1))  # first slab of each edge
+        self.edge_high = np.searchsorted(self.planes, z.max(axis=1))  # last slab
+        spans = self.edge_high - self.edge_low + 1
+        self.piece_start = np.concatenate([[0], np.cumsum(spans)[:-1]])
+        self.piece_count = int(spans.sum())
+        tz = height[triangles]
+        self.tri_low = np.searchsorted(self.planes, tz.min(axis=1))
+        self.tri_high = np.searchsorted(self.planes, tz.max(axis=1))
+        self.piece_of = self._pieces()
+
+    def _piece(self, edge: np.ndarray, slab: np.ndarray) -> np.ndarray:
+        return self.piece_start[edge] + slab - self.edge_low[edge]
+
+    def _pieces(self) -> np.ndarray:
+        """Each edge's part in each slab -> the connected piece of surface it is in."""
+        counts = self.tri_high - self.tri_low + 1
+        tri = np.repeat(np.arange(len(counts)), counts)
+        slab = ranges(self.tri_low, counts)
+        pairs = []
+        present = []
+        for k in range(3):
+            e = self.of_triangle[tri, k]
+            inside = (self.edge_low[e] <= slab) & (slab <= self.edge_high[e])
+            present.append(np.where(inside, self._piece(e, slab), -1))
+        anchor = np.max(present, axis=0)  # a present piece of each triangle part
+        for k in range(3):
+            ok = present[k] >= 0
+            pairs.append(np.column_stack([present[k][ok], anchor[ok]]))
+        return label_components(self.piece_count, np.concatenate(pairs))
+
+    def loops(self) -> _Loops:
+        """The contour loops on every plane, from the triangles each plane crosses."""
+        spans = self.edge_high - self.edge_low
+        edge = np.repeat(np.arange(len(spans)), spans)
+        plane = ranges(self.edge_low, spans)
+        start = np.concatenate([[0], np.cumsum(spans)[:-1]])
+        counts = self.tri_high - self.tri_low
+        tri = np.repeat(np.arange(len(counts)), counts)
+        tplane = ranges(self.tri_low, counts)
+        crossing = []
+        for k in range(3):
+            e = self.of_triangle[tri, k]
+            crosses = (self.edge_low[e] <= tplane) & (tplane < self.edge_high[e])
+            crossing.append(np.where(crosses, start[e] + tplane - self.edge_low[e], -1))
+        crossing = np.sort(np.stack(crossing, axis=1), axis=1)[:, 1:]  # the two crossed edges
+        label = label_components(len(edge), crossing)
+        ends = self._points(edge[crossing], tplane[:, None])
+        segments = (label[crossing[:, 0]], tplane, ends)
+        return _Loops(edge, plane, label, int(label.max(initial=-1)) + 1, segments)
+
+    def _points(self, edge: np.ndarray, plane: np.ndarray) -> np.ndarray:
+        """Where edges cross planes, in the plane's two coordinates."""
+        a, b = self.endpoints[edge, 0], self.endpoints[edge, 1]
+        za, zb = self.height[a], self.height[b]
+        t = (self.planes[plane] - za) / (zb - za)
+        pa = self.vertices[a][..., self.plane_axes]
+        pb = self.vertices[b][..., self.plane_axes]
+        return pa + (pb - pa) * t[..., None]
+
+    def pieces_of(self, loops: _Loops) -> tuple[np.ndarray, np.ndarray]:
+        """The surface piece just below and just above each loop."""
+        first = np.full(loops.count, -1, np.int64)
+        first[loops.label[::-1]] = np.arange(len(loops.label))[::-1]
+        edge, plane = loops.edge[first], loops.plane[first]
+        below = self.piece_of[self._piece(edge, plane)]
+        above = self.piece_of[self._piece(edge, plane + 1)]
+        return below, above
+
+    def regions(self, loops: _Loops) -> np.ndarray:
+        """A region label for each loop: an outer loop's own, a hole's its outer loop's."""
+        region = np.arange(loops.count)
+        owner, plane, ends = loops.segments
+        if not loops.count:
+            return region
+        loop_plane = np.zeros(loops.count, np.int64)
+        loop_plane[owner] = plane
+        order = np.argsort(owner, kind="stable")
+        owner, ends = owner[order], ends[order]
+        start = np.searchsorted(owner, np.arange(loops.count))
+        size = np.searchsorted(owner, np.arange(loops.count), side="right") - start
+        sample = ends[start, 0]  # a point on each loop
+        low = np.minimum.reduceat(ends.min(axis=1), start)
+        high = np.maximum.reduceat(ends.max(axis=1), start)
+        for j in np.unique(loop_plane):
+            here = np.nonzero(loop_plane == j)[0]
+            if len(here) < 2:
+                continue
+            p = sample[here]
+            # Candidate pairs: loop b's box holds a's sample point.
+            inside = (
+                (low[here][None, :, 0] <= p[:, None, 0])
+                & (p[:, None, 0] <= high[here][None, :, 0])
+                & (low[here][None, :, 1] <= p[:, None, 1])
+                & (p[:, None, 1] <= high[here][None, :, 1])
+            )
+            np.fill_diagonal(inside, False)
+            a, b = np.nonzero(inside)
+            if not len(a):
+                continue
+            contains = self._contains(p[a], here[b], start, size, ends)
+            a, b = a[contains], b[contains]
+            depth = np.bincount(a, minlength=len(here))
+            # A hole's outer loop: the innermost loop around it, one level up.
+            hole = depth % 2 == 1
+            parent = np.full(len(here), -1)
+            pick = hole[a] & (depth[b] == depth[a] - 1)
+            parent[a[pick]] = b[pick]
+            region[here[hole]] = here[parent[hole]]
+        return region
+
+    @staticmethod
+    def _contains(points, loops, start, size, ends) -> np.ndarray:
+        """Whether each point is inside the matching loop (crossings of a ray along +u)."""
+        seg = ranges(start[loops], size[loops])
+        which = np.repeat(np.arange(len(points)), size[loops])
+        q1, q2 = ends[seg, 0], ends[seg, 1]
+        px, py = points[which, 0], points[which, 1]
+        straddle = (q1[:, 1] > py) != (q2[:, 1] > py)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = q1[:, 0] + (py - q1[:, 1]) * (q2[:, 0] - q1[:, 0]) / (q2[:, 1] - q1[:, 1])
+        hits = straddle & (px < x)
+        return np.bincount(which, weights=hits, minlength=len(points)).astype(np.int64) % 2 == 1
+
+    @property
+    def component_count(self) -> int:
+        return int(self.piece_of.max(initial=-1)) + 1
+
+    def graph(self, class_of: np.ndarray, below: np.ndarray, above: np.ndarray) -> RawGraph:
+        """Nodes at the slabs' critical heights, one per class of surface pieces
+        (``class_of``: piece component -> class), and arcs from ``below`` to ``above``."""
+        _, node_of_component = np.unique(class_of, return_inverse=True)
+        node_of_component = node_of_component.ravel()
+        count = int(node_of_component.max(initial=-1)) + 1
+        node_of_piece = node_of_component[self.piece_of]
+        slab = np.zeros(count, np.int64)
+        slab[node_of_piece] = ranges(self.edge_low, self.edge_high - self.edge_low + 1)
+        heights = self.levels[slab]
+        # A point for each node: a vertex in it, a critical one where there is one.
+        vertex_slab = np.searchsorted(self.planes, self.height)
+        edge_of_vertex = np.zeros(len(self.vertices), np.int64)
+        edge_of_vertex[self.endpoints[:, 0]] = np.arange(len(self.endpoints))
+        edge_of_vertex[self.endpoints[:, 1]] = np.arange(len(self.endpoints))
+        vertex_node = node_of_piece[self._piece(edge_of_vertex, vertex_slab)]
+        chosen = np.full(count, -1, np.int64)
+        order = np.argsort(self.is_critical, kind="stable")  # critical vertices last: they win
+        chosen[vertex_node[order]] = order
+        points = self.vertices[np.maximum(chosen, 0)].copy()
+        lone = chosen < 0  # a band with no vertex: where its first edge crosses the height
+        if lone.any():
+            first = np.zeros(count, np.int64)
+            first[node_of_piece[::-1]] = np.arange(len(node_of_piece))[::-1]
+            edge = np.searchsorted(self.piece_start, first[lone], side="right") - 1
+            a, b = self.endpoints[edge, 0], self.endpoints[edge, 1]
+            za, zb = self.height[a], self.height[b]
+            t = np.clip((heights[lone] - za) / np.where(zb != za, zb - za, 1.0), 0, 1)
+            points[lone] = self.vertices[a] + (self.vertices[b] - self.vertices[a]) * t[:, None]
+        arcs = np.column_stack([node_of_component[below], node_of_component[above]])
+        return RawGraph(heights.astype(float), points, arcs.reshape(-1, 2).astype(np.int64))

@@ -1,0 +1,223 @@
+"""Curved, rotated, extruded and hulled geometry against OpenSCAD 2021.01's ``.off`` export.
+
+For each program, our mesh (:func:`reeb_scad.mesh.meshing.mesh_tree`) and the
+mesh OpenSCAD exports have the same vertices (within the 6 digits OpenSCAD
+prints) where OpenSCAD's tessellation alone makes them, the same volume, and,
+on every axis, the same solid and surface Reeb graphs, critical heights
+included.  Booleans of curved solids are compared by volume and graphs only:
+manifold3d and CGAL put different vertices on the cut lines (manifold3d
+splits OpenSCAD's flat quads).
+"""
+
+import math
+
+import networkx as nx
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from openscad import export, openscad
+
+from reeb_scad.api import mesh_reeb_graph, parse_tree
+from reeb_scad.mesh.files import load_mesh
+from reeb_scad.mesh.meshing import mesh_tree
+
+SAME = "same vertices"
+CUT = "cut"  # a boolean: volume and graphs
+TWISTED = "twisted"  # OpenSCAD writes bent quads, its volume depends on how they are split
+PLANAR = "planar"  # through OpenSCAD's fixed-point 2D (Clipper): its vertices move by ~1e-5
+
+PROGRAMS = {
+    "sphere $fn": ("sphere(1, $fn=8);", SAME),
+    "sphere default": ("sphere(5);", SAME),
+    "sphere $fa $fs": ("sphere(r=2, $fa=5, $fs=0.5);", SAME),
+    "cone": ("cylinder(h=2, r1=1, r2=0, $fn=6);", SAME),
+    "cylinder centred": ("cylinder(h=3, r=2, center=true);", SAME),
+    "cylinder diameters": ("cylinder(h=3, d1=4, d2=2, $fn=9);", SAME),
+    "tilted cylinder": ("rotate([30, 40, 0]) cylinder(h=2, r=1);", SAME),
+    "lying cylinder": ("rotate([90, 0, 0]) cylinder(h=4, r=2, center=true, $fn=12);", SAME),
+    "twist": ("linear_extrude(2, twist=90) square(1);", TWISTED),
+    "twist and scale": (
+        "linear_extrude(height=3, twist=180, scale=0.5) square([2, 1], center=true);",
+        TWISTED,
+    ),
+    "stretch": (
+        "linear_extrude(height=2, scale=[2, 0.5], center=true) circle(1, $fn=7);",
+        TWISTED,
+    ),
+    "torus": ("rotate_extrude($fn=5) translate([2, 0]) circle(0.5, $fn=6);", SAME),
+    "torus default": ("rotate_extrude() translate([3, 0]) circle(1);", SAME),
+    "quarter turn": ("rotate_extrude(angle=90, $fn=8) translate([2, 0]) square(1);", SAME),
+    "200 degrees": ("rotate_extrude(angle=200) translate([2, 0]) square([1, 2]);", SAME),
+    "mirrored sphere": ("mirror([1, 0, 0]) translate([1, 0, 0]) sphere(2);", SAME),
+    "hull": ("hull() { sphere(1); translate([3, 0, 0]) cube(1); }", SAME),
+    "minkowski": ("minkowski() { cube(1); sphere(0.5, $fn=8); }", SAME),
+    "offset r": ("linear_extrude(1) offset(r=1) square(2);", SAME),
+    "offset r concave": (
+        "linear_extrude(1) offset(r=0.5, $fn=12) polygon([[0,0],[4,0],[4,4],[2,1],[0,4]]);",
+        SAME,
+    ),
+    "offset -r": (
+        "linear_extrude(1) offset(r=-0.5, $fn=12) polygon([[0,0],[4,0],[4,4],[2,1],[0,4]]);",
+        SAME,
+    ),
+    "offset round circle": ("linear_extrude(1) offset(r=1, $fa=5, $fs=0.2) circle(2);", PLANAR),
+    "offset chamfer": ("linear_extrude(1) offset(delta=1, chamfer=true) square(2);", SAME),
+    "offset delta": ("linear_extrude(1) offset(delta=1) polygon([[0,0],[4,0],[2,3]]);", SAME),
+    "cut": ("linear_extrude(1) projection(cut=true) sphere(2);", SAME),
+    "shadow": ("linear_extrude(1) projection() rotate([45, 0, 0]) cube(2);", SAME),
+    "tetrahedron": (
+        "polyhedron(points=[[0,0,0],[1,0,0],[0,1,0],[0,0,1]],"
+        " faces=[[0,1,2],[0,3,1],[0,2,3],[1,3,2]]);",
+        SAME,
+    ),
+    "pyramid inside out": (
+        "polyhedron(points=[[0,0,0],[2,0,0],[2,2,0],[0,2,0],[1,1,2]],"
+        " faces=[[0,1,4],[1,2,4],[2,3,4],[3,0,4],[1,0,3],[2,1,3]]);",
+        SAME,
+    ),
+    "polygon with a hole": (
+        "linear_extrude(1) polygon([[0,0],[4,0],[4,4],[0,4],[1,1],[3,1],[3,3],[1,3]],"
+        " [[0,1,2,3],[4,5,6,7]]);",
+        SAME,
+    ),
+    "resize": ("resize([4, 4, 4]) sphere(1);", SAME),
+    "hollow cube": ("difference() { cube(4, center=true); sphere(2.5, $fn=16); }", CUT),
+    "tube": (
+        "difference() { cylinder(h=2, r=3); translate([0, 0, -1]) cylinder(h=4, r=1); }",
+        SAME,
+    ),
+    "rounded cube": ("intersection() { sphere(2); cube(3, center=true); }", CUT),
+    "turned cube": ("rotate([0, 0, 45]) cube([2, 1, 1]);", SAME),
+    "tumbled cube": ("translate([0.1, 0, 0]) rotate([10, 20, 30]) cube(1);", SAME),
+    "ellipsoid": ("scale([1, 2, 0.5]) sphere(1, $fn=10);", SAME),
+    "text": ('linear_extrude(2) text("Hi");', PLANAR),
+    "centred text": (
+        'linear_extrude(1) text("Reeb", size=5, halign="center", valign="center");',
+        PLANAR,
+    ),
+    "bold text": (
+        'linear_extrude(1) text("g-AV", font="Liberation Sans:style=Bold", spacing=1.2);',
+        PLANAR,
+    ),
+    "turned text": ('rotate_extrude() translate([1, 0]) text("o");', PLANAR),
+    "post": ("union() { cylinder(h=1, r=2); translate([0, 0, 1]) sphere(1); }", SAME),
+    "2D hull": (
+        "linear_extrude(height=1) hull() { circle(1); translate([3, 0]) circle(0.5); }",
+        SAME,
+    ),
+    "shear": ("multmatrix([[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]) cube(1);", SAME),
+    "handle": (
+        "difference() { cube([6, 2, 4]); translate([1, -1, 1]) cube([4, 4, 2]); }"
+        " translate([3, 1, 4]) rotate([90, 0, 0]) cylinder(r=1, h=2, center=true, $fn=8);",
+        CUT,
+    ),
+}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _binary():
+    openscad()
+
+
+def _nearest(a: np.ndarray, b: np.ndarray) -> float:
+    """The largest distance from a point of ``a`` to the nearest point of ``b``."""
+    worst = 0.0
+    for chunk in np.array_split(a, max(1, len(a) // 256)):
+        d = np.linalg.norm(chunk[:, None, :] - b[None, :, :], axis=2).min(axis=1)
+        worst = max(worst, float(d.max(initial=0)))
+    return worst
+
+
+def close_graphs(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, tol: float) -> bool:
+    """Isomorphic, with node kinds equal and heights within ``tol``."""
+    if g1.number_of_nodes() != g2.number_of_nodes() or g1.number_of_edges() != g2.number_of_edges():
+        return False
+    h1 = sorted(d["height"] for _, d in g1.nodes(data=True))
+    h2 = sorted(d["height"] for _, d in g2.nodes(data=True))
+    if any(abs(a - b) > tol for a, b in zip(h1, h2)):
+        return False
+    return nx.is_isomorphic(
+        g1,
+        g2,
+        node_match=lambda a, b: a["kind"] == b["kind"] and abs(a["height"] - b["height"]) <= tol,
+    )
+
+
+def _describe(graph) -> list:
+    return sorted((round(d["height"], 4), d["kind"]) for _, d in graph.nodes(data=True))
+
+
+def check_against_openscad(source: str, kind: str, workdir) -> None:
+    done, out = export(source, workdir, ".off")
+    assert done.returncode == 0 and out.exists(), done.stderr
+    theirs = load_mesh(out)
+    ours = mesh_tree(parse_tree(source).tree).mesh
+    scale = max(1.0, float(np.abs(theirs.vertices).max()))
+    tol = (1e-4 if kind == PLANAR else 2e-5) * scale  # OpenSCAD prints 6 digits
+    if kind in (SAME, PLANAR):
+        assert len(ours.vertices) == len(theirs.vertices) or kind == PLANAR
+        assert _nearest(ours.vertices, theirs.vertices) <= tol
+        assert _nearest(theirs.vertices, ours.vertices) <= tol
+    if kind != TWISTED:
+        # abs: OpenSCAD writes a polyhedron given inside out as it is; we turn it out.
+        assert ours.volume() == pytest.approx(abs(theirs.volume()), rel=1e-4)
+    for axis in range(3):
+        for domain in ("solid", "surface"):
+            mine = mesh_reeb_graph(ours, axis, domain=domain)
+            other = mesh_reeb_graph(theirs, axis, domain=domain)
+            assert close_graphs(mine, other, tol), (axis, domain, _describe(mine), _describe(other))
+
+
+@pytest.mark.parametrize("name", PROGRAMS)
+def test_our_mesh_is_openscads(name, tmp_path):
+    source, kind = PROGRAMS[name]
+    check_against_openscad(source, kind, tmp_path)
+
+
+_SHAPES = st.sampled_from(
+    [
+        "sphere(r={r}{q});",
+        "cylinder(h={h}, r={r}{q});",
+        "cylinder(h={h}, r1={r}, r2=0{q}, center=true);",
+        "linear_extrude(height={h}) circle(r={r}{q});",
+        "rotate_extrude({q2}) translate([{r}, 0]) circle(r=0.5{q});",
+        "linear_extrude(height={h}) offset(r={r}{q}) square(1);",
+    ]
+)
+_QUALITY = st.one_of(
+    st.integers(3, 16).map(lambda n: f", $fn={n}"),
+    st.tuples(st.integers(4, 30), st.sampled_from(["0.3", "0.5", "1", "2"])).map(
+        lambda t: f", $fa={t[0]}, $fs={t[1]}"
+    ),
+    st.just(""),
+)
+
+
+@st.composite
+def curved_programs(draw) -> str:
+    shape = draw(_SHAPES)
+    quality = draw(_QUALITY)
+    r = draw(st.sampled_from(["0.7", "1", "1.5", "2.25", "3"]))
+    h = draw(st.sampled_from(["1", "2", "0.5"]))
+    body = shape.format(r=r, h=h, q=quality, q2=quality.lstrip(", "))
+    a, b, c = (draw(st.integers(0, 359)) for _ in range(3))
+    x = draw(st.sampled_from(["0", "0.1", "1.5", "-2"]))
+    return f"translate([{x}, 0.2, 0]) rotate([{a}, {b}, {c}]) {body}"
+
+
+@settings(
+    max_examples=20,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(curved_programs())
+def test_random_curved_solids_are_openscads(tmp_path, source):
+    check_against_openscad(source, SAME, tmp_path)
+
+
+def test_fragments_of_a_tiny_circle_match():
+    # A sanity check of the numbers the tolerances above rely on.
+    assert math.isclose(
+        mesh_tree(parse_tree("sphere(1, $fn=8);").tree).volume, 3.2290, rel_tol=1e-4
+    )

@@ -1,0 +1,123 @@
+"""Both graphs of a mesh from its cross-sections (:mod:`reeb_scad.mesh.slabs`).
+
+Three independent references: the exact sweeps on meshes of boxes (both
+domains), ascending paths on any mesh (surface), and cereeberus on a
+tetrahedralisation of the solid the mesh bounds (solid): the level sets of
+the height on the solid's tetrahedra are its cross-sections.
+"""
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+from oracle import same_graph, signature
+from peers import cereeberus_solid_graph
+from strategies import models, no_thin_contacts
+
+import reeb_scad
+from reeb_scad.api import mesh_reeb_graph, parse_tree
+from reeb_scad.graph import build_graph
+from reeb_scad.mesh.meshing import mesh_boxes, mesh_tree
+from reeb_scad.mesh.slabs import slab_graphs
+
+AXIS = st.integers(0, 2)
+
+CURVED = {
+    "ball": "sphere(2, $fn=12);",
+    "hollow ball": "difference() { sphere(3, $fn=16); sphere(2, $fn=12); }",
+    "torus": "rotate_extrude($fn=16) translate([3, 0]) circle(1, $fn=8);",
+    "standing torus": (
+        "rotate([90, 0, 0]) rotate_extrude($fn=12) translate([3, 0]) circle(1, $fn=8);"
+    ),
+    "tubes in a tube": (
+        "for (r = [2, 4]) difference() { cylinder(h=2, r=r, $fn=16);"
+        " translate([0, 0, -1]) cylinder(h=4, r=r - 1, $fn=16); }"
+    ),
+    "cup": (
+        "difference() { cylinder(h=4, r=3, $fn=12); translate([0, 0, 1])"
+        " cylinder(h=4, r=2, $fn=12); }"
+    ),
+    "tilted cup": (
+        "rotate([20, 30, 0]) difference() { cylinder(h=4, r=3, $fn=12); translate([0, 0, 1])"
+        " cylinder(h=4, r=2, $fn=12); }"
+    ),
+    "pretzel": 'linear_extrude(2) text("B8", size=6);',
+    "twisted": "linear_extrude(height=4, twist=120) translate([1, 0]) square([2, 1]);",
+    "hull and hole": (
+        "difference() { hull() { sphere(1); translate([5, 0, 0]) sphere(1); }"
+        " translate([2.5, 0, -2]) cylinder(h=4, r=0.5); }"
+    ),
+}
+
+
+def _graphs(mesh, axis):
+    surface, solid = slab_graphs(mesh, axis)
+    name = "xyz"[axis]
+    return (
+        build_graph(surface, axis=name, domain="surface", method="mesh"),
+        build_graph(solid, axis=name, domain="solid", method="mesh"),
+    )
+
+
+@settings(max_examples=150, deadline=None)
+@given(models("integer"), AXIS)
+def test_both_graphs_equal_the_exact_sweeps_on_boxes(boxes, axis):
+    assume(no_thin_contacts(boxes))
+    surface, solid = _graphs(mesh_boxes(boxes).mesh, axis)
+    assert same_graph(solid, reeb_scad.reeb_graph(boxes, axis, method="sweep"))
+    assert same_graph(surface, reeb_scad.reeb_graph(boxes, axis, "surface", method="sweep"))
+
+
+@settings(max_examples=60, deadline=None)
+@given(models("millesimal"), AXIS)
+def test_both_graphs_equal_the_exact_sweeps_in_general_position(boxes, axis):
+    assume(no_thin_contacts(boxes))
+    surface, solid = _graphs(mesh_boxes(boxes).mesh, axis)
+    assert same_graph(solid, reeb_scad.reeb_graph(boxes, axis, method="sweep"))
+    assert same_graph(surface, reeb_scad.reeb_graph(boxes, axis, "surface", method="sweep"))
+
+
+@pytest.mark.parametrize("name", CURVED)
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_surface_graph_equals_ascending_paths(name, axis):
+    mesh = mesh_tree(parse_tree(CURVED[name]).tree).mesh
+    surface, _ = _graphs(mesh, axis)
+    paths = mesh_reeb_graph(mesh, axis)
+    assert same_graph(surface, paths), (signature(surface), signature(paths))
+
+
+@pytest.mark.parametrize("name", CURVED)
+@pytest.mark.parametrize("axis", [0, 2])
+def test_solid_graph_equals_cereeberus_on_tetrahedra(name, axis):
+    mesh = mesh_tree(parse_tree(CURVED[name]).tree).mesh
+    _, solid = _graphs(mesh, axis)
+    theirs = cereeberus_solid_graph(mesh, axis)
+    assert same_graph(solid, theirs), (signature(solid), signature(theirs))
+
+
+@settings(max_examples=40, deadline=None)
+@given(models("integer", max_boxes=6), AXIS)
+def test_solid_graph_equals_cereeberus_on_tetrahedra_of_boxes(boxes, axis):
+    assume(no_thin_contacts(boxes))
+    mesh = mesh_boxes(boxes).mesh
+    _, solid = _graphs(mesh, axis)
+    assert same_graph(solid, cereeberus_solid_graph(mesh, axis))
+
+
+def test_regions_nest_by_parity():
+    # Two tubes, one in the other: four loops on each plane, two regions.
+    mesh = mesh_tree(parse_tree(CURVED["tubes in a tube"]).tree).mesh
+    surface, solid = _graphs(mesh, 2)
+    assert (surface.number_of_edges(), solid.number_of_edges()) == (4, 2)
+    # A hollow ball: the cavity is a hole of the outer region, not a second solid.
+    surface, solid = _graphs(mesh_tree(parse_tree(CURVED["hollow ball"]).tree).mesh, 2)
+    assert (surface.number_of_edges(), solid.number_of_edges()) == (2, 1)
+    assert [d["kind"] for _, d in solid.nodes(data=True)] == ["min", "max"]
+
+
+def test_the_points_of_nodes_are_on_the_mesh():
+    mesh = mesh_tree(parse_tree(CURVED["cup"]).tree).mesh
+    surface, solid = slab_graphs(mesh, 2)
+    for raw in (surface, solid):
+        assert np.isfinite(raw.points).all()
+        assert np.allclose(np.asarray(raw.points)[:, 2], raw.heights)
