@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 MODEL ?= models/torus.scad
 AXIS ?= y
 
-.PHONY: demo test lint tools figures bench bench-surface bench-booleans bench-hostile bench-frontend clean
+.PHONY: demo test lint tools figures bench bench-surface bench-booleans bench-hostile bench-frontend bench-curved clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,9 +32,11 @@ lint: $(BIN)/.installed
 test: $(BIN)/.installed tools lint
 	$(BIN)/python -m pytest -q
 
-# The seed paper's Figures 1, 8 and 9, from the models in models/ (PNG and SVG).
+# The seed paper's Figures 1, 8 and 9, from the models in models/ (PNG and SVG),
+# and a curved model beside its graph (figures/mug.png).
 figures: $(BIN)/.installed
 	$(BIN)/python scripts/paper_figures.py --models models --out figures
+	MPLBACKEND=Agg $(BIN)/reeb-scad models/curved/mug.scad --png figures/mug.png
 
 # Every method on growing models: bench/results.md and bench/scaling.png.
 # Installs the bench extra (VTK, about 600 MB) on first use.
@@ -42,7 +44,7 @@ $(BIN)/.bench: $(BIN)/.installed
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
 	touch $@
 
-bench: $(BIN)/.bench bench-surface bench-booleans bench-hostile bench-frontend
+bench: $(BIN)/.bench bench-surface bench-booleans bench-hostile bench-frontend bench-curved
 	MPLBACKEND=Agg $(BIN)/python bench/run.py
 
 # The surface sweep beside the solid sweep and the mesh route: bench/surface_vs_solid.md.
@@ -56,6 +58,11 @@ bench-booleans: $(BIN)/.installed
 # Hostile inputs that must stay fast and small: bench/hostile.md.
 bench-hostile: $(BIN)/.installed
 	$(BIN)/python bench/hostile.py
+
+# Curved models through the mesh route, stage by stage, against `openscad -o out.off`:
+# bench/curved.md (OpenSCAD's CGAL is stopped after 15 minutes a model).
+bench-curved: $(BIN)/.installed tools
+	$(BIN)/python bench/curved.py
 
 # Parse, evaluate and the whole CLI against `openscad -o out.csg`: bench/frontend.md.
 bench-frontend: $(BIN)/.installed tools

@@ -321,7 +321,13 @@ def _run(args: argparse.Namespace) -> int:
             comparison = compare(model, axis)
         if not _report(methods.contact_warnings(model, axis), args.strict):
             return 1
-        title = f"{args.model}: {len(model)} boxes; Reeb graphs of {args.axis}"
+        if model.curved is not None:
+            from reeb_scad.mesh.meshing import mesh_model
+
+            size = f"{len(mesh_model(model).mesh.triangles)} triangles (not boxes)"
+        else:
+            size = f"{len(model)} boxes"
+        title = f"{args.model}: {size}; Reeb graphs of {args.axis}"
         sys.stdout.write(format_comparison(comparison, title))
         return 0 if comparison.ok else 1
     if args.method == "naive" and len(model) > NAIVE_WARN:

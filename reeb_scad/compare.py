@@ -73,6 +73,8 @@ def compare(model: Model, axis: str | int = "z") -> Comparison:
             (r, v) for r, v in zip(runs, variants) if v.domain == domain and r.graph is not None
         ]
         exact = next((r for r, v in mine if METHODS[v.method].exact), None)
+        if exact is None:  # a model that is not boxes: the mesh method's graph is the one
+            exact = next((r for r, v in mine if not v.note), None)
         if exact is None:
             continue
         if reference is not None:
@@ -87,6 +89,9 @@ def compare(model: Model, axis: str | int = "z") -> Comparison:
 
 def _run(model: Model, axis: int, variant: Variant) -> Run:
     method = METHODS[variant.method]
+    if model.curved is not None and not method.reads_meshes:
+        note = f"skipped: not boxes ({methods.not_a_box(model.curved)})"
+        return Run(variant.label, variant.domain, None, note=note)
     if method.limit is not None and len(model) > method.limit:
         return Run(variant.label, variant.domain, None, note=f"skipped: O(n^3), n > {method.limit}")
     start = time.perf_counter()
@@ -119,7 +124,9 @@ def format_comparison(result: Comparison, title: str = "") -> str:
                 f"{run.seconds:.3f}s",
             ]
         )
-    widths = [max(len(r[i]) for r in [header, *rows]) for i in range(len(header))]
+    table = [header, *(r for r in rows if r[3:] != [""] * (len(header) - 3))]  # notes aside
+    widths = [max(len(r[i]) for r in table) for i in range(len(header))]
+    widths[:2] = [max(len(r[i]) for r in [header, *rows]) for i in range(2)]
     lines = [title] if title else []
     for row in [header, *rows]:
         cells = [row[0].ljust(widths[0]), row[1].ljust(widths[1])]

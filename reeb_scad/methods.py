@@ -345,17 +345,29 @@ def _contact_reason(model: Model, axis: int) -> str:
 
 def hole_reason(model: Model, axis: int) -> str:
     """Why the solid and the surface graph of a model differ: a cross-section's hole."""
-    from reeb_scad.sections import find_hole
+    if model.curved is not None:
+        from reeb_scad.mesh.meshing import mesh_model
+        from reeb_scad.mesh.slabs import find_hole
 
-    hole = find_hole(model.boxes, axis)
-    if hole is None:
-        return ""
+        found = find_hole(mesh_model(model).mesh, axis)
+        if found is None:
+            return ""
+        low, high, (pu, pv) = found
+        where = "at its rim"
+    else:
+        from reeb_scad.sections import find_hole
+
+        hole = find_hole(model.boxes, axis)
+        if hole is None:
+            return ""
+        low, high, (pu, pv) = hole.low, hole.high, hole.point
+        where = "around"
     u, v = (AXES[a] for a in plane_axes(axis))
     return (
-        f"solid vs surface: the cross-section at {number(hole.low)} < {AXES[axis]} < "
-        f"{number(hole.high)} has a hole (around {u}={number(hole.point[0])}, "
-        f"{v}={number(hole.point[1])}); its rim is a second boundary loop, so the surface "
-        "graph has an arc there that the solid graph has not"
+        f"solid vs surface: the cross-section at {number(low)} < {AXES[axis]} < "
+        f"{number(high)} has a hole ({where} {u}={number(pu)}, {v}={number(pv)}); its rim is "
+        "a second boundary loop, so the surface graph has an arc there that the solid graph "
+        "has not"
     )
 
 
@@ -389,6 +401,7 @@ METHODS: Mapping[str, Method] = MappingProxyType(
                 "heights (default for mesh files, in the surface domain)",
                 _mesh,
                 (
+                    Variant("mesh solid", "mesh", "solid"),
                     Variant("mesh", "mesh", "surface"),
                     Variant(
                         "mesh --raw",

@@ -35,6 +35,7 @@ def export(
     model = workdir / "model.scad"
     model.write_text(source)
     out = workdir / f"model{suffix}"
+    out.unlink(missing_ok=True)  # a folder used again (hypothesis) must not show an old export
     done = subprocess.run(
         [openscad(), "-o", str(out), str(model)], capture_output=True, text=True, timeout=120
     )

@@ -111,3 +111,19 @@ def same_graph(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph) -> bool:
     return nx.is_isomorphic(
         g1, g2, node_match=lambda a, b: a["height"] == b["height"] and a["kind"] == b["kind"]
     )
+
+
+def close_graphs(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, tol: float) -> bool:
+    """Isomorphic, with node kinds equal and heights within ``tol`` (for graphs of two
+    meshes of one model, one of them printed to 6 digits)."""
+    if g1.number_of_nodes() != g2.number_of_nodes() or g1.number_of_edges() != g2.number_of_edges():
+        return False
+    h1 = sorted(d["height"] for _, d in g1.nodes(data=True))
+    h2 = sorted(d["height"] for _, d in g2.nodes(data=True))
+    if any(abs(a - b) > tol for a, b in zip(h1, h2)):
+        return False
+    return nx.is_isomorphic(
+        g1,
+        g2,
+        node_match=lambda a, b: a["kind"] == b["kind"] and abs(a["height"] - b["height"]) <= tol,
+    )

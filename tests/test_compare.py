@@ -76,9 +76,11 @@ def test_table_lists_every_method():
         "time",
     ]
     assert lines[2].split()[:10] == ["sweep", "solid", "10", "3", "3", "2", "2", "0", "10", "1"]
-    assert lines[4].split()[:4] == ["surface", "sweep", "surface", "10"]
-    assert lines[6].split()[:3] == ["mesh", "--raw", "surface"]
-    for agreement in ("sweep = naive", "sweep = surface sweep", "surface sweep = mesh"):
+    assert lines[4].split()[:4] == ["mesh", "solid", "solid", "10"]
+    assert lines[5].split()[:4] == ["surface", "sweep", "surface", "10"]
+    assert lines[7].split()[:3] == ["mesh", "--raw", "surface"]
+    agreements = ("sweep = naive", "sweep = mesh solid", "sweep = surface sweep")
+    for agreement in (*agreements, "surface sweep = mesh"):
         assert f"{agreement}: agree" in text
 
 

@@ -30,9 +30,9 @@ def linear(node: Node, shape, warn):
 
     Layer ``i`` of ``slices`` is the profile turned by ``-twist * i / slices``,
     then scaled by ``1 + (scale - 1) * i / slices``, at ``height * i / slices``.
-    Each side quad is split along the diagonal OpenSCAD takes: from the lower
-    end of an edge's first point (counterclockwise) to the upper end of its
-    second when the twist is clockwise (positive), the other way when not.
+    Each side quad (an edge of the profile between two layers) is split along
+    its shorter diagonal, the one from the edge's first point below to its
+    second above on a tie, as OpenSCAD splits them.
     """
     height = to_float(node.param("height"))
     if not height > 0 or not math.isfinite(height):
@@ -47,7 +47,9 @@ def linear(node: Node, shape, warn):
         slices = max(int(to_float(slices)), 1)
     elif twist != 0:
         r = float(np.sqrt(max((c**2).sum(axis=1).max() for c in contours)))
-        slices = tessellation.helix_slices(r, height, twist, *_fragment_parameters(node))
+        slices = tessellation.helix_slices(
+            r, height, twist, *_fragment_parameters(node), scale=float(scale.max())
+        )
     elif scale[0] != scale[1]:
         points = np.concatenate(contours)
         shift = float(np.sqrt((((scale - 1) * points) ** 2).sum(axis=1).max()))
@@ -75,16 +77,13 @@ def linear(node: Node, shape, warn):
         b = start + (np.arange(n) + 1) % n
         for i in range(slices):
             lo, hi = i * count, (i + 1) * count
-            if twist >= 0:
-                triangles += [
-                    np.stack([a + lo, b + lo, b + hi], 1),
-                    np.stack([a + lo, b + hi, a + hi], 1),
-                ]
-            else:
-                triangles += [
-                    np.stack([a + lo, b + lo, a + hi], 1),
-                    np.stack([b + lo, b + hi, a + hi], 1),
-                ]
+            # Each side quad is split along its shorter diagonal (the first on a tie).
+            rising = np.linalg.norm(vertices[a + lo] - vertices[b + hi], axis=1)
+            falling = np.linalg.norm(vertices[b + lo] - vertices[a + hi], axis=1)
+            first = (rising <= falling)[:, None]
+            one = [np.stack([a + lo, b + lo, b + hi], 1), np.stack([a + lo, b + hi, a + hi], 1)]
+            two = [np.stack([a + lo, b + lo, a + hi], 1), np.stack([b + lo, b + hi, a + hi], 1)]
+            triangles += [np.where(first, x, y) for x, y in zip(one, two)]
         start += n
     from manifold3d import triangulate
 

@@ -17,7 +17,7 @@ import numpy as np
 from reeb_scad.csg.tree import IDENTITY, UNIONS, Node
 from reeb_scad.errors import BadValueError, Diagnostic, UnsupportedError
 from reeb_scad.mesh import extrusion
-from reeb_scad.mesh.planar import PLANAR, cross_section
+from reeb_scad.mesh.planar import PLANAR, cross_section, fixed_point
 from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
 from reeb_scad.values import add, divide, multiply, to_float
@@ -73,18 +73,18 @@ def mesh_tree(tree: Node, file: str | None = None) -> Meshed:
     mesher = _Mesher(file)
     if mesher.dimension(tree) == 2:
         raise BadValueError(
-            "the model is 2D: a Reeb graph needs a 3D object (OpenSCAD: \"Current top level "
-            "object is not a 3D object\")",
+            'the model is 2D: a Reeb graph needs a 3D object (OpenSCAD: "Current top level '
+            'object is not a 3D object")',
             file=file,
         )
     solid = mesher.solid(tree, IDENTITY)
     if solid is None or solid.is_empty():
         raise BadValueError(
-            "the model is empty: it has no 3D geometry (OpenSCAD: \"Current top level object "
-            "is empty\")",
+            'the model is empty: it has no 3D geometry (OpenSCAD: "Current top level object '
+            'is empty")',
             file=file,
         )
-    meshed = _meshed(solid, "the CSG tree's mesh")
+    meshed = _meshed(solid, "the CSG tree's mesh", snap=True)
     return dataclasses.replace(meshed, warnings=tuple(mesher.warnings))
 
 
@@ -100,12 +100,55 @@ def mesh_model(model) -> Meshed:
     return model.derived["mesh"]
 
 
-def _meshed(solid, where: str) -> Meshed:
+def _meshed(solid, where: str, snap: bool = False) -> Meshed:
     raw = solid.to_mesh64()
     vertices = np.asarray(raw.vert_properties, dtype=np.float64)[:, :3]
     triangles = np.asarray(raw.tri_verts, dtype=np.int64).reshape(-1, 3)
+    if snap:
+        vertices = snapped(vertices)
     mesh = validated_mesh(vertices, triangles, where)
     return Meshed(mesh, float(solid.volume()), int(mesh.components().max()) + 1)
+
+
+#: Coordinates closer than this (times the model's size) are one coordinate.
+SNAP = 1e-12
+
+
+def snapped(vertices: np.ndarray) -> np.ndarray:
+    """Vertices with each coordinate that differs from another by rounding alone made equal.
+
+    manifold3d computes a cut point on an edge from both its ends, so a point
+    on a horizontal edge may come out an ulp above or below it: a tie of
+    OpenSCAD's exact mesh (CGAL) broken, and a critical height split in two.
+    Per axis, values within ``SNAP`` times the model's size of the first of
+    their run take the run's most common value (manifold3d's own precision is
+    ``1e-12`` relative).
+
+    >>> snapped(np.array([[0.0, 0, 1], [1, 0, 1 + 2e-16], [2, 0, 1], [3, 0, 1.5]]))[:, 2].tolist()
+    [1.0, 1.0, 1.0, 1.5]
+    """
+    if not len(vertices):
+        return vertices
+    out = vertices.copy()
+    tol = SNAP * max(1.0, float(np.abs(vertices).max()))
+    for axis in range(3):
+        values, inverse, counts = np.unique(
+            vertices[:, axis], return_inverse=True, return_counts=True
+        )
+        if len(values) < 2 or np.diff(values).min() > tol:
+            continue
+        run = np.zeros(len(values), np.int64)  # the run each distinct value is in
+        start = 0
+        for i in range(1, len(values)):
+            if values[i] - values[start] > tol:
+                start = i
+            run[i] = start
+        # The most common value of each run (the first, among equals).
+        order = np.lexsort((np.arange(len(values)), -counts, run))
+        best = np.full(len(values), -1)
+        best[run[order][::-1]] = order[::-1]
+        out[:, axis] = values[best[run]][inverse.ravel()]
+    return out
 
 
 def _cuts_or_turns(tree: Node) -> bool:
@@ -207,8 +250,9 @@ class _Mesher:
             return None
         if len(parts) == 1:
             return parts[0]
-        kind = Manifold if dimension == 3 else CrossSection
-        return kind.batch_boolean(parts, OpType.Add)
+        if dimension == 2:
+            return fixed_point(CrossSection.batch_boolean(parts, OpType.Add))
+        return Manifold.batch_boolean(parts, OpType.Add)
 
     def solid(self, node: Node, matrix):
         """The node's 3D geometry as a Manifold, or ``None`` where it has none."""
@@ -243,6 +287,9 @@ class _Mesher:
             extrude = extrusion.linear if name == "linear_extrude" else extrusion.rotational
             local = extrude(node, shape, self._warn)
             return None if local is None else local.transform(_affine(matrix))
+        if name == "minkowski":  # in its own frame: a sum of moved parts moves twice
+            parts = self.parts(node, 3)
+            return _minkowski(parts).transform(_affine(matrix)) if parts else None
         parts = self.parts(node, 3, matrix)
         if not parts:
             return None
@@ -254,8 +301,6 @@ class _Mesher:
             return parts[0] - Manifold.batch_boolean(parts[1:], OpType.Add)
         if name == "intersection":
             return Manifold.batch_boolean(parts, OpType.Intersect)
-        if name == "minkowski":
-            return _minkowski(parts)
         raise UnsupportedError(f"{node.call or name}() cannot be meshed", node.pos)
 
     def _resized(self, node: Node, matrix):

@@ -18,6 +18,7 @@ import numpy as np
 from reeb_scad.csg.tree import UNIONS, Node
 from reeb_scad.errors import UnsupportedError
 from reeb_scad.mesh import tessellation
+from reeb_scad.scad.builtin_functions import cos_degrees
 from reeb_scad.values import to_float
 
 #: Nodes that make 2D geometry from nothing or from 2D children.
@@ -48,17 +49,21 @@ def cross_section(mesher, node: Node):
             return CrossSection()
         return CrossSection([tessellation.circle(r, fragments_of(node, r))])
     if name == "polygon":
-        return _polygon(node)
+        return fixed_point(_polygon(node))
     if name == "text":
         from reeb_scad.mesh.text import text_outline
 
-        return text_outline(node)
+        return fixed_point(text_outline(node))
+    if name == "import":  # the 2D files: DXF and SVG
+        suffix = str(node.param("file")).rsplit(".", 1)[-1].lower()
+        raise UnsupportedError(f"import() of .{suffix} files is not supported", node.pos)
     if name == "projection":
         solid = mesher.united(node, 3)
         if solid is None:
             return None
-        flat = solid.slice(0.0) if node.param("cut") else solid.project()
-        return flat.simplify(1e-9)  # points where a cut crossed a split face
+        if node.param("cut"):
+            return solid.slice(0.0).simplify(1e-9)  # not where a cut crossed a split face
+        return fixed_point(solid.project().simplify(1e-9))
     if name == "multmatrix":
         inner = mesher.united(node, 2)
         m = node.param("m")
@@ -72,22 +77,45 @@ def cross_section(mesher, node: Node):
     if not parts:
         return None
     if name == "difference":
-        return (
-            parts[0]
-            if len(parts) == 1
-            else parts[0] - CrossSection.batch_boolean(parts[1:], OpType.Add)
-        )
+        if len(parts) == 1:
+            return parts[0]
+        return fixed_point(parts[0] - CrossSection.batch_boolean(parts[1:], OpType.Add))
     if name == "intersection":
-        return CrossSection.batch_boolean(parts, OpType.Intersect)
+        if len(parts) == 1:
+            return parts[0]
+        return fixed_point(CrossSection.batch_boolean(parts, OpType.Intersect))
     if name == "hull":
         return CrossSection.batch_hull(parts)
     if name == "minkowski":
-        return _minkowski(node, parts)
+        return fixed_point(_minkowski(node, parts))
     if name == "offset":
-        return _offset(node, CrossSection.batch_boolean(parts, OpType.Add))
+        return fixed_point(_offset(node, mesher.united(node, 2)))
     if name == "resize":
         return _resized(node, CrossSection.batch_boolean(parts, OpType.Add))
     raise UnsupportedError(f"{node.call or name}() is not supported in 2D", node.pos)
+
+
+#: OpenSCAD hands 2D geometry to Clipper in fixed point, 2^16 steps a unit.
+_CLIPPER_SCALE = 2.0**16
+
+
+def fixed_point(shape):
+    """The shape with its points cut to OpenSCAD's fixed point (toward zero, 2^-16).
+
+    What OpenSCAD 2021.01 passes through Clipper comes back so: the union,
+    difference or intersection of two or more shapes, a polygon, an offset,
+    a Minkowski sum, text and a projection; one shape alone, a hull and a
+    transform do not (``square(1/3)`` stays ``0.333333``; with a second
+    square it is ``0.333328``).
+    """
+    from manifold3d import CrossSection
+
+    if shape is None or shape.is_empty():
+        return shape
+    polygons = [
+        np.trunc(np.asarray(p) * _CLIPPER_SCALE) / _CLIPPER_SCALE for p in shape.to_polygons()
+    ]
+    return CrossSection(polygons)
 
 
 def _polygon(node: Node):
@@ -130,10 +158,6 @@ def _offset(node: Node, shape):
     return shape.offset(delta, join, 1e6)
 
 
-#: OpenSCAD hands 2D geometry to Clipper in fixed point, 2^16 steps a unit.
-_CLIPPER_SCALE = 2.0**16
-
-
 def _round_offset(shape, delta: float, n: int):
     """The outline moved by ``delta`` with round joins, as Clipper 6 makes them for the
     arc tolerance OpenSCAD asks, ``|delta| (1 - cos(180 / n))``.
@@ -142,20 +166,24 @@ def _round_offset(shape, delta: float, n: int):
     fixed step (a turn of ``steps`` of them is a full circle) as many times as
     the corner's angle holds, rounded; then it ends on the second edge's normal.
     A concave corner gets its point and both normals' ends; the loops that makes
-    fall away in the union by the positive rule.
+    fall away in the union by the positive rule.  All of it in OpenSCAD's fixed
+    point: the outline cut to 2^-16 steps, each new point rounded to one.
     """
     from manifold3d import CrossSection
 
-    tolerance = min(abs(delta) * (1 - math.cos(math.pi / n)), abs(delta) * 0.25)
+    delta = delta * _CLIPPER_SCALE
+    # OpenSCAD's degree cosine: cos(30) is sqrt(3) / 2 to the last bit, and a corner
+    # of 1.5 steps rounds down, not up, as it does there.
+    tolerance = min(abs(delta) * (1 - cos_degrees(180 / n)), abs(delta) * 0.25)
     steps = math.pi / math.acos(1 - tolerance / abs(delta))
-    steps = min(steps, abs(delta) * _CLIPPER_SCALE * math.pi)
+    steps = min(steps, abs(delta) * math.pi)
     step_sin, step_cos = math.sin(2 * math.pi / steps), math.cos(2 * math.pi / steps)
     if delta < 0:
         step_sin = -step_sin
     per_radian = steps / (2 * math.pi)
     paths = []
     for contour in shape.to_polygons():
-        points = np.asarray(contour, float)
+        points = np.trunc(np.asarray(contour, float) * _CLIPPER_SCALE)
         if len(points) < 3:
             continue
         edges = np.roll(points, -1, axis=0) - points
@@ -167,25 +195,25 @@ def _round_offset(shape, delta: float, n: int):
             nk, nj, p = normals[k], normals[j], points[j]
             sin_a = nk[0] * nj[1] - nj[0] * nk[1]
             cos_a = nk[0] * nj[0] + nk[1] * nj[1]
-            if abs(sin_a * delta * _CLIPPER_SCALE) < 1.0 and cos_a > 0:
+            if abs(sin_a * delta) < 1.0 and cos_a > 0:
                 out.append(p + nk * delta)
                 continue
             sin_a = max(-1.0, min(1.0, sin_a))
             if sin_a * delta < 0:
                 out += [p + nk * delta, p, p + nj * delta]
                 continue
-            count = max(int(_round_half_away(per_radian * abs(math.atan2(sin_a, cos_a)))), 1)
+            count = max(int(math.floor(per_radian * abs(math.atan2(sin_a, cos_a)) + 0.5)), 1)
             x, y = nk
             for _ in range(count):
                 out.append(p + np.array([x, y]) * delta)
                 x, y = x * step_cos - step_sin * y, x * step_sin + y * step_cos
             out.append(p + nj * delta)
-        paths.append(np.array(out))
+        paths.append(_round_half_away(np.array(out)) / _CLIPPER_SCALE)
     return CrossSection(paths) if paths else CrossSection()
 
 
-def _round_half_away(x: float) -> float:
-    return math.floor(x + 0.5) if x >= 0 else -math.floor(-x + 0.5)
+def _round_half_away(x):
+    return np.sign(x) * np.floor(np.abs(x) + 0.5)
 
 
 def _minkowski(node: Node, parts):

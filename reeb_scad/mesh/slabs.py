@@ -61,6 +61,23 @@ def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
     return surface, solid
 
 
+def find_hole(mesh: TriangleMesh, axis: int):
+    """A cross-section of the solid with a hole: ``(below, above, point)``, the critical
+    heights around it and a point of the hole's rim (in the plane's two axes), or
+    ``None`` when every cross-section is a set of disks (then both graphs agree)."""
+    cut = _Cut(mesh, axis)
+    loops = cut.loops()
+    regions = cut.regions(loops)
+    holes = np.nonzero(regions != np.arange(loops.count))[0]
+    if not len(holes):
+        return None
+    owner, plane, ends = loops.segments
+    first = int(np.nonzero(owner == holes[0])[0][0])
+    j = int(plane[first])
+    above = cut.levels[j + 1] if j + 1 < len(cut.levels) else cut.levels[j]
+    return float(cut.levels[j]), float(above), tuple(float(c) for c in ends[first, 0])
+
+
 class _Loops:
     """Contour loops on the planes: one label per crossing of an edge and a plane."""
 
@@ -182,15 +199,7 @@ class _Cut:
             if len(here) < 2:
                 continue
             p = sample[here]
-            # Candidate pairs: loop b's box holds a's sample point.
-            inside = (
-                (low[here][None, :, 0] <= p[:, None, 0])
-                & (p[:, None, 0] <= high[here][None, :, 0])
-                & (low[here][None, :, 1] <= p[:, None, 1])
-                & (p[:, None, 1] <= high[here][None, :, 1])
-            )
-            np.fill_diagonal(inside, False)
-            a, b = np.nonzero(inside)
+            a, b = boxes_holding(p, low[here], high[here])  # candidates: b's box holds a's point
             if not len(a):
                 continue
             contains = self._contains(p[a], here[b], start, size, ends)
@@ -252,3 +261,43 @@ class _Cut:
             points[lone] = self.vertices[a] + (self.vertices[b] - self.vertices[a]) * t[:, None]
         arcs = np.column_stack([node_of_component[below], node_of_component[above]])
         return RawGraph(heights.astype(float), points, arcs.reshape(-1, 2).astype(np.int64))
+
+
+def boxes_holding(points: np.ndarray, low: np.ndarray, high: np.ndarray):
+    """Pairs ``(a, b)``, ``a != b``, where box ``b`` (``low[b]``, ``high[b]``) holds point
+    ``a``: through a grid of about one cell per box, so that a plate with 10^4 holes
+    costs 10^4 lookups, not 10^8 tests.
+
+    >>> points = np.array([[0.5, 0.5], [5.0, 5.0], [2.0, 2.0]])
+    >>> low, high = points - [[0.5, 0.5], [0.1, 0.1], [3.0, 3.0]], points + 0.5
+    >>> [(int(a), int(b)) for a, b in zip(*boxes_holding(points, low, high))]
+    [(0, 2)]
+    """
+    n = len(points)
+    origin = np.minimum(points.min(axis=0), low.min(axis=0))
+    extent = np.maximum(points.max(axis=0), high.max(axis=0)) - origin
+    cells = max(1, int(np.sqrt(n)))
+    step = np.where(extent > 0, extent / cells, 1.0)
+
+    def cell(x):
+        return np.clip(((x - origin) / step).astype(np.int64), 0, cells - 1)
+
+    first, last = cell(low), cell(high)
+    across = last - first + 1
+    # Every (cell, box) the boxes cover, row by row of cells.
+    box = np.repeat(np.arange(n), across[:, 0] * across[:, 1])
+    rank = ranges(np.zeros(n, np.int64), across[:, 0] * across[:, 1])
+    cx = first[box, 0] + rank % across[box, 0]
+    cy = first[box, 1] + rank // across[box, 0]
+    key = cx * cells + cy
+    order = np.argsort(key, kind="stable")
+    key, box = key[order], box[order]
+    at = cell(points)
+    mine = at[:, 0] * cells + at[:, 1]
+    start = np.searchsorted(key, mine)
+    count = np.searchsorted(key, mine, side="right") - start
+    a = np.repeat(np.arange(n), count)
+    b = box[ranges(start, count)]
+    pa = points[a]
+    hold = (a != b) & (low[b] <= pa).all(axis=1) & (pa <= high[b]).all(axis=1)
+    return a[hold], b[hold]

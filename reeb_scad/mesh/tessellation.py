@@ -47,10 +47,17 @@ def fragments(r: float, fn: float, fs: float, fa: float) -> int:
     return int(math.ceil(max(min(360.0 / fa, r * 2 * math.pi / fs), 5)))
 
 
-def helix_slices(r: float, h: float, twist: float, fn: float, fs: float, fa: float) -> int:
+def helix_slices(
+    r: float, h: float, twist: float, fn: float, fs: float, fa: float, scale: float = 1.0
+) -> int:
     """The slices of a twisted ``linear_extrude`` that gives none: at least 3 a turn,
     else ``$fn`` a turn, else the fewer of one per ``$fa`` of twist and one per ``$fs``
-    along the helix that the profile's farthest point draws."""
+    along the helix that the profile's farthest point draws.  Scaled, that helix
+    narrows from ``r`` to ``r * scale`` (a scale above 1 counts as its inverse, as
+    OpenSCAD counts it).  Not reproduced: with ``0 < scale < 0.4`` OpenSCAD
+    often takes one slice more than this length gives (measured: a hexagon of
+    radius 5, height 1, a turn, scale 0.1: 11 slices, where the length gives 10).
+    """
     twist = abs(twist)
     least = max(int(math.ceil(twist / 120.0)), 1)
     if r < GRID_FINE or not math.isfinite(fn):
@@ -58,9 +65,26 @@ def helix_slices(r: float, h: float, twist: float, fn: float, fs: float, fa: flo
     if fn > 0:
         return max(int(math.ceil(twist / 360.0 * fn)), least)
     by_angle = int(math.ceil(twist / fa))
-    turn = 2 * math.pi * r * twist / 360.0
-    by_length = int(math.ceil(math.sqrt(turn * turn + h * h) / fs))
+    by_length = int(math.ceil(_conical_helix(r, h, twist, scale) / fs))
     return max(min(by_angle, by_length), least)
+
+
+def _conical_helix(r: float, h: float, twist: float, scale: float) -> float:
+    """The length of the path a point at radius ``r`` takes up a twisted, scaled extrusion."""
+    if scale > 1:
+        scale = 1 / scale
+    turn = math.radians(twist)
+    shrink = r * (scale - 1)
+    if shrink == 0:
+        return math.hypot(r * turn, h)
+    # Simpson's rule: the integrand is smooth, 64 steps are exact to far below $fs.
+    steps = 64
+    total = 0.0
+    for i in range(steps + 1):
+        radius = r + shrink * i / steps
+        weight = 1 if i in (0, steps) else (4 if i % 2 else 2)
+        total += weight * math.sqrt((radius * turn) ** 2 + shrink**2 + h * h)
+    return total / (3 * steps)
 
 
 def stretch_slices(displacement: float, h: float, fn: float, fs: float) -> int:

@@ -4,9 +4,14 @@ the glyphs, and fontTools reads their outlines.
 Measured against Debian's OpenSCAD 2021.01 with its default font, Liberation
 Sans (``fonts-liberation2``):
 
-* one em of the font is ``1.3888 * size`` model units for outlines, and
-  advances, offsets and the bounding box used to align are scaled by a further
-  1000/1024;
+* the glyphs are drawn at a fixed size, as FreeType would draw them at
+  100000/64 points and 100 dpi: 2170 pixels an em (the font asks for whole
+  pixels an em), so an outline point is its font units times
+  ``2170 * 64 / units_per_em``, rounded to an integer (1/64 of a pixel), and
+  ``size / 100000`` model units a step: one em is ``1.3888 * size``;
+* advances and offsets are at the unrounded 2170.14 pixels an em, and the
+  glyph boxes that align the text are out to whole pixels; both are scaled by
+  a further 1000/1024;
 * each quadratic (or cubic) segment of an outline is cut into
   ``max(n // 8 + 1, 2)`` pieces at equal steps of its parameter, where ``n``
   is the fragments of a circle of radius ``size`` (``$fn``, ``$fa``, ``$fs``);
@@ -30,7 +35,9 @@ from reeb_scad.mesh import tessellation
 from reeb_scad.values import to_float
 
 DEFAULT_FONT = "Liberation Sans"
-EM_PER_SIZE = 1.3888
+#: FreeType's 26.6 units an em: 100000 (26.6 points) at 100 dpi is 2170.14 pixels,
+#: rounded to whole pixels for fonts that ask (TrueType's head.flags bit 3).
+PIXELS = 100000 * 100 / 72 / 64
 METRIC_SCALE = 1000 / 1024
 
 
@@ -43,7 +50,7 @@ def text_outline(node: Node):
     if not string or not size > 0:
         return CrossSection()
     font = _font(str(node.param("font") or DEFAULT_FONT), node)
-    scale = EM_PER_SIZE * size / font.units_per_em
+    scale = size / 100000  # model units a 26.6 step
     fn, fs, fa = (to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
     pieces = max(tessellation.fragments(size, fn, fs, fa) // 8 + 1, 2)
     spacing = to_float(node.param("spacing", 1))
@@ -58,19 +65,19 @@ def text_outline(node: Node):
     low = np.array([np.inf, np.inf])
     high = -low
     for glyph, advance_x, advance_y, offset_x, offset_y in placed:
-        origin = np.array([pen_x + offset_x, pen_y + offset_y]) * METRIC_SCALE * scale
+        origin = np.array([pen_x + offset_x, pen_y + offset_y]) * font.placing * scale
         for contour in font.contours(glyph, pieces):
             contours.append(contour * scale + origin)
         box = font.box(glyph)
         if box is not None:
-            low = np.minimum(low, origin + np.array(box[:2]) * METRIC_SCALE * scale)
-            high = np.maximum(high, origin + np.array(box[2:]) * METRIC_SCALE * scale)
+            low = np.minimum(low, origin + box[0] * METRIC_SCALE * scale)
+            high = np.maximum(high, origin + box[1] * METRIC_SCALE * scale)
         pen_x += advance_x * spacing
         pen_y += advance_y * spacing
     if not contours:
         return CrossSection()
     shift = np.zeros(2)
-    advance = np.array([pen_x, pen_y]) * METRIC_SCALE * scale
+    advance = np.array([pen_x, pen_y]) * font.placing * scale
     halign, valign = node.param("halign", "left"), node.param("valign", "baseline")
     if halign == "center":
         shift[0] = -advance[0] / 2
@@ -100,6 +107,16 @@ class _Font:
         self._glyphs = self._tt.getGlyphSet()
         self._order = self._tt.getGlyphOrder()
         self._hb = hb.Font(hb.Face(hb.Blob.from_file_path(path)))
+        whole = self._tt["head"].flags & 8  # whole pixels an em
+        pixels = round(PIXELS) if whole else PIXELS
+        self.step = pixels * 64 / self.units_per_em  # 26.6 steps a font unit
+        # Placing (advances, offsets) is at the size asked for, not the rounded one.
+        self.placing = PIXELS * 64 / self.units_per_em * METRIC_SCALE
+
+    def steps(self, units) -> np.ndarray:
+        """Font units in FreeType's 26.6 steps at the drawing size, rounded as it rounds."""
+        scaled = np.asarray(units, float) * self.step
+        return np.sign(scaled) * np.floor(np.abs(scaled) + 0.5)
 
     def shape(self, string: str, direction: str, script: str, language: str) -> list:
         """(glyph name, x advance, y advance, x offset, y offset) in font units."""
@@ -122,22 +139,27 @@ class _Font:
         ]
 
     def box(self, name: str):
+        """The glyph's box in 26.6 steps, out to whole pixels (``None`` for a blank)."""
         from fontTools.pens.boundsPen import ControlBoundsPen
 
         pen = ControlBoundsPen(self._glyphs)
         self._glyphs[name].draw(pen)
-        return pen.bounds
+        if pen.bounds is None:
+            return None
+        low, high = self.steps(pen.bounds[:2]), self.steps(pen.bounds[2:])
+        return np.floor(low / 64) * 64, np.ceil(high / 64) * 64
 
     @functools.lru_cache(maxsize=4096)  # noqa: B019 - fonts live as long as the process
     def contours(self, name: str, pieces: int) -> tuple[np.ndarray, ...]:
-        """The glyph's closed contours in font units, curves cut into ``pieces`` each."""
+        """The glyph's closed contours in 26.6 steps, curves cut into ``pieces`` each."""
         from fontTools.pens.recordingPen import DecomposingRecordingPen
 
         pen = DecomposingRecordingPen(self._glyphs)
         self._glyphs[name].draw(pen)
         steps = np.arange(1, pieces + 1) / pieces
         found, points = [], []
-        for op, args in pen.value:
+        for op, raw in pen.value:
+            args = [None if a is None else self.steps(a) for a in raw]
             if op == "moveTo":
                 points = [np.array(args[0], float)]
             elif op == "lineTo":

@@ -11,21 +11,22 @@ splits OpenSCAD's flat quads).
 
 import math
 
-import networkx as nx
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from openscad import export, openscad
+from oracle import close_graphs
 
 from reeb_scad.api import mesh_reeb_graph, parse_tree
+from reeb_scad.errors import BadValueError, InputFileError
 from reeb_scad.mesh.files import load_mesh
 from reeb_scad.mesh.meshing import mesh_tree
 
 SAME = "same vertices"
 CUT = "cut"  # a boolean: volume and graphs
-TWISTED = "twisted"  # OpenSCAD writes bent quads, its volume depends on how they are split
-PLANAR = "planar"  # through OpenSCAD's fixed-point 2D (Clipper): its vertices move by ~1e-5
+STRETCHED = "stretched"  # scaled unevenly, no twist: OpenSCAD writes bent quads, split by us
+PLANAR = "planar"  # through OpenSCAD's fixed-point 2D (Clipper): cut to 2^-16
 
 PROGRAMS = {
     "sphere $fn": ("sphere(1, $fn=8);", SAME),
@@ -36,14 +37,24 @@ PROGRAMS = {
     "cylinder diameters": ("cylinder(h=3, d1=4, d2=2, $fn=9);", SAME),
     "tilted cylinder": ("rotate([30, 40, 0]) cylinder(h=2, r=1);", SAME),
     "lying cylinder": ("rotate([90, 0, 0]) cylinder(h=4, r=2, center=true, $fn=12);", SAME),
-    "twist": ("linear_extrude(2, twist=90) square(1);", TWISTED),
+    "twist": ("linear_extrude(2, twist=90) square(1);", SAME),
     "twist and scale": (
         "linear_extrude(height=3, twist=180, scale=0.5) square([2, 1], center=true);",
-        TWISTED,
+        SAME,
     ),
+    "twisted ring": (
+        "linear_extrude(height=1, twist=-45) difference() { square(4, center=true);"
+        " square(2, center=true); }",
+        PLANAR,
+    ),
+    "twist off the axis": (
+        "linear_extrude(height=2, twist=60) translate([1, 0]) circle(1, $fn=5);",
+        SAME,
+    ),
+    "twisted text": ('linear_extrude(height=1, twist=45, scale=0.7) text("o", size=2.25);', PLANAR),
     "stretch": (
         "linear_extrude(height=2, scale=[2, 0.5], center=true) circle(1, $fn=7);",
-        TWISTED,
+        STRETCHED,
     ),
     "torus": ("rotate_extrude($fn=5) translate([2, 0]) circle(0.5, $fn=6);", SAME),
     "torus default": ("rotate_extrude() translate([3, 0]) circle(1);", SAME),
@@ -101,6 +112,32 @@ PROGRAMS = {
         PLANAR,
     ),
     "turned text": ('rotate_extrude() translate([1, 0]) text("o");', PLANAR),
+    "fixed point union": (
+        "linear_extrude(1) union() { translate([-1/3, -2/3]) square(1/3); square(1/7); }",
+        PLANAR,
+    ),
+    "fixed point circle": (
+        "linear_extrude(1) union() { circle(1/3, $fn=6); translate([5, 0]) square(1); }",
+        PLANAR,
+    ),
+    "fixed point polygon": ("linear_extrude(1) polygon([[0, 0], [1/3, 0], [0, 1/3]]);", PLANAR),
+    "children united": (
+        "linear_extrude(1) { square(1/3); translate([1, 0]) square(1/7); }",
+        PLANAR,
+    ),
+    "fixed point minkowski": (
+        "linear_extrude(1) minkowski() { square(1/3); square(1/7); }",
+        PLANAR,
+    ),
+    "no fixed point in a hull": (
+        "linear_extrude(1) hull() { square(1/3); translate([1/3, 0]) square(1/7); }",
+        SAME,
+    ),
+    "small text": ('linear_extrude(1) text("H", size=1/3);', PLANAR),
+    "aligned text": (
+        'linear_extrude(1) text("Hg", halign="right", valign="bottom");',
+        PLANAR,
+    ),
     "post": ("union() { cylinder(h=1, r=2); translate([0, 0, 1]) sphere(1); }", SAME),
     "2D hull": (
         "linear_extrude(height=1) hull() { circle(1); translate([3, 0]) circle(0.5); }",
@@ -129,21 +166,6 @@ def _nearest(a: np.ndarray, b: np.ndarray) -> float:
     return worst
 
 
-def close_graphs(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, tol: float) -> bool:
-    """Isomorphic, with node kinds equal and heights within ``tol``."""
-    if g1.number_of_nodes() != g2.number_of_nodes() or g1.number_of_edges() != g2.number_of_edges():
-        return False
-    h1 = sorted(d["height"] for _, d in g1.nodes(data=True))
-    h2 = sorted(d["height"] for _, d in g2.nodes(data=True))
-    if any(abs(a - b) > tol for a, b in zip(h1, h2)):
-        return False
-    return nx.is_isomorphic(
-        g1,
-        g2,
-        node_match=lambda a, b: a["kind"] == b["kind"] and abs(a["height"] - b["height"]) <= tol,
-    )
-
-
 def _describe(graph) -> list:
     return sorted((round(d["height"], 4), d["kind"]) for _, d in graph.nodes(data=True))
 
@@ -154,12 +176,14 @@ def check_against_openscad(source: str, kind: str, workdir) -> None:
     theirs = load_mesh(out)
     ours = mesh_tree(parse_tree(source).tree).mesh
     scale = max(1.0, float(np.abs(theirs.vertices).max()))
-    tol = (1e-4 if kind == PLANAR else 2e-5) * scale  # OpenSCAD prints 6 digits
+    tol = 1e-5 * scale  # OpenSCAD prints 6 digits
+    if kind in (PLANAR, CUT):  # and its 2D points are cut to 2^-16: two steps either way
+        tol += 2.0**-15
     if kind in (SAME, PLANAR):
-        assert len(ours.vertices) == len(theirs.vertices) or kind == PLANAR
+        assert len(ours.vertices) == len(theirs.vertices)
         assert _nearest(ours.vertices, theirs.vertices) <= tol
         assert _nearest(theirs.vertices, ours.vertices) <= tol
-    if kind != TWISTED:
+    if kind != STRETCHED:
         # abs: OpenSCAD writes a polyhedron given inside out as it is; we turn it out.
         assert ours.volume() == pytest.approx(abs(theirs.volume()), rel=1e-4)
     for axis in range(3):
@@ -207,13 +231,87 @@ def curved_programs(draw) -> str:
 
 
 @settings(
-    max_examples=20,
+    max_examples=60,
     deadline=None,
     suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
 )
 @given(curved_programs())
 def test_random_curved_solids_are_openscads(tmp_path, source):
     check_against_openscad(source, SAME, tmp_path)
+
+
+_PLANE = st.sampled_from(
+    [
+        "circle(r={r}{q})",
+        "square([{r}, 1], center=true)",
+        "offset(r=0.25{q}) square({r})",
+        "offset(delta=0.25, chamfer=true) square({r})",
+        "polygon([[0, 0], [{r}, 0], [0.5, {r}]])",
+        'text("Rg", size={r}{q})',
+        "hull() {{ circle(0.5{q}); translate([{r}, 0]) square(0.5); }}",
+        "difference() {{ square({r} + 1); translate([0.5, 0.5]) circle(0.25{q}); }}",
+    ]
+)
+_SOLID = st.sampled_from(
+    [
+        "sphere(r={r}{q})",
+        "cylinder(h={h}, r1={r}, r2=0.5{q})",
+        "linear_extrude(height={h}, twist={t}, scale=0.7) {plane}",
+        "linear_extrude(height={h}, center=true) {plane}",
+        # Off the axis: OpenSCAD's CGAL turns a profile that touches it into nothing.
+        "rotate_extrude(angle={a}{q}) translate([{r} + 0.5, 0]) {plane}",
+        "hull() {{ sphere(0.5{q}); translate([{r}, 0, 1]) cube(0.5); }}",
+        "minkowski() {{ cube([{r}, 1, 0.5]); sphere(0.25, $fn=6); }}",
+        "resize([{r}, 2, 1]) sphere(1{q})",
+    ]
+)
+_OPERATION = st.sampled_from(["union", "difference", "intersection"])
+
+
+@st.composite
+def mixed_programs(draw) -> str:
+    """Two solids of every kind under turns by any angle, with a boolean between them."""
+
+    def solid(at: str) -> str:
+        r = draw(st.sampled_from(["1", "1.5", "2.25"]))
+        quality = draw(_QUALITY)
+        plane = draw(_PLANE).format(r=r, q=quality)
+        body = draw(_SOLID).format(
+            r=r,
+            h=draw(st.sampled_from(["1", "2"])),
+            q=quality,
+            t=draw(st.sampled_from(["0", "45", "-90"])),
+            a=draw(st.sampled_from(["360", "90", "270"])),
+            plane=plane if "text" not in plane else plane.replace("Rg", "o"),
+        )
+        a, b = (draw(st.integers(0, 359)) for _ in range(2))
+        return f"translate({at}) rotate([{a}, {b}, 0]) {body};"
+
+    # Apart, so that no two vertices meet by construction (OpenSCAD's 6 printed
+    # digits would then make slivers of what touches).
+    first = solid(draw(st.sampled_from(["[0, 0, 0.1]", "[0.5, 0.05, 0]"])))
+    second = solid(draw(st.sampled_from(["[1.25, 0.3, 0.2]", "[0.7, -0.4, 0.35]"])))
+    return f"{draw(_OPERATION)}() {{ {first} {second} }}"
+
+
+@settings(
+    max_examples=40,
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow],
+)
+@given(mixed_programs())
+def test_random_mixed_models_are_openscads(tmp_path, source):
+    done, out = export(source, tmp_path, ".off")
+    if not out.exists() or out.stat().st_size == 0:  # an empty intersection: no mesh
+        assert "top level object is empty" in done.stderr, done.stderr
+        with pytest.raises(BadValueError, match="the model is empty"):
+            mesh_tree(parse_tree(source).tree)
+        return
+    try:
+        load_mesh(out)
+    except InputFileError:  # rounded to 6 digits, OpenSCAD's mesh may fold a triangle flat
+        assume(False)
+    check_against_openscad(source, CUT, tmp_path)
 
 
 def test_fragments_of_a_tiny_circle_match():

@@ -28,7 +28,6 @@ def _agrees_with_cereeberus(boxes, axis):
     assert same_graph(ours, theirs), (signature(ours), signature(theirs))
 
 
-
 @settings(max_examples=150)
 @given(models("integer"), AXIS)
 def test_mesh_equals_cereeberus_with_touching_faces(boxes, axis):

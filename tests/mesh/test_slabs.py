@@ -121,3 +121,26 @@ def test_the_points_of_nodes_are_on_the_mesh():
     for raw in (surface, solid):
         assert np.isfinite(raw.points).all()
         assert np.allclose(np.asarray(raw.points)[:, 2], raw.heights)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(
+        st.tuples(*[st.integers(-5, 5)] * 2, *[st.integers(0, 4)] * 2, *[st.integers(-5, 9)] * 2),
+        min_size=1,
+        max_size=40,
+    )
+)
+def test_the_grid_finds_every_box_that_holds_a_point(rows):
+    from reeb_scad.mesh.slabs import boxes_holding
+
+    array = np.array(rows, float)
+    low, high, points = array[:, :2], array[:, :2] + array[:, 2:4], array[:, 4:]
+    found = set(zip(*(x.tolist() for x in boxes_holding(points, low, high))))
+    expected = {
+        (a, b)
+        for a in range(len(rows))
+        for b in range(len(rows))
+        if a != b and (low[b] <= points[a]).all() and (points[a] <= high[b]).all()
+    }
+    assert found == expected

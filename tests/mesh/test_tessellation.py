@@ -82,3 +82,14 @@ def test_sphere_rings_and_cones():
     assert len(vertices) == 18 and len(triangles) == 2 * 18 - 4
     cone, _ = tessellation.cylinder(1, 1, 0, False, 6)
     assert len(cone) == 7  # the apex is one vertex
+
+
+@pytest.mark.parametrize(
+    ("scale", "h", "twist", "slices"),
+    [(0.5, 1, 360, 12), (0.7, 1, 360, 14), (1.5, 1, 360, 14), (2, 1, 360, 12), (3, 1, 360, 11),
+     (0.4, 1, 360, 12), (0.5, 2, 360, 12), (0.5, 5, 360, 13), (0.5, 20, 360, 16),
+     (2, 1, 90, 4), (0.5, 1, 90, 4), (0, 1, 360, 9)],
+)  # fmt: skip
+def test_helix_slices_of_scaled_extrusions(scale, h, twist, slices):
+    # A hexagon of radius 5: the helix narrows (a scale above 1 counts as its inverse).
+    assert tessellation.helix_slices(5, h, twist, 0, 2, 12, scale=scale) == slices
