@@ -181,18 +181,30 @@ def main() -> None:
     parser.add_argument("--rows", type=Path, default=ROOT / "bench" / "corpus_meshes.json")
     parser.add_argument("--limit", type=float, default=300.0, help="seconds per command")
     parser.add_argument("--only", default="", help="files whose name holds this")
+    parser.add_argument("--from", dest="start", type=int, default=0, help="skip the first N files")
+    parser.add_argument("--to", dest="stop", type=int, default=None, help="stop before file N")
     parser.add_argument(
         "--cache", type=Path, default=None, help="keep OpenSCAD's exports here, for re-runs"
     )
-    parser.add_argument("--report-only", action="store_true", help="report the saved rows")
+    parser.add_argument(
+        "--report-only", nargs="*", type=Path, metavar="ROWS", help="report saved rows (JSON files)"
+    )
     args = parser.parse_args()
-    if args.report_only:
-        args.out.write_text(report(json.loads(args.rows.read_text()), args.limit))
+    if args.report_only is not None:
+        found = {}
+        for path in args.report_only:  # a file measured twice: its first row
+            for row in json.loads(path.read_text()):
+                found.setdefault(row["name"], row)
+        rows = list(found.values())
+        order = (CORPUS / "inputs.txt").read_text().split("\n")
+        rows.sort(key=lambda row: order.index(row["name"]))
+        args.out.write_text(report(rows, args.limit))
         return
     library = [CORPUS / "libraries", CORPUS / "JustinSDK+dotSCAD" / "src"]
     os.environ["OPENSCADPATH"] = os.pathsep.join(map(str, library))
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     names = [n for n in (CORPUS / "inputs.txt").read_text().split("\n")[:-1] if args.only in n]
+    names = names[args.start : args.stop]
     rows = []
     for number, name in enumerate(names, 1):
         rows.append(measure(name, env, args.limit, args.cache))

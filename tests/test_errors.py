@@ -22,7 +22,7 @@ from reeb_scad.readwrite import write_outputs
     [
         ("cube(1", ScadSyntaxError),
         ("cube(1);;)", ScadSyntaxError),
-        ('surface(file = "map.png");', UnsupportedError),
+        ('linear_extrude(1) import("map.dxf");', UnsupportedError),
         ("assert(false);", ScadRuntimeError),
         ("cube(1e999);", BadValueError),
         ("cube(0);", BadValueError),

@@ -4,7 +4,7 @@
 (:mod:`reeb_scad.mesh.tessellation`); ``polyhedron`` takes OpenSCAD's face
 order (clockwise seen from outside); ``import`` reads STL, OFF, OBJ, PLY,
 3MF and AMF through trimesh; ``surface`` reads OpenSCAD's ``.dat`` height
-maps.  A solid that is not a closed, oriented surface is a positioned error.
+maps and PNG images.  A solid that is not a closed, oriented surface is a positioned error.
 """
 
 from __future__ import annotations
@@ -151,15 +151,30 @@ def import_(mesher, node: Node):
 
 
 def surface(mesher, node: Node):
-    """A ``.dat`` height map: line ``r`` of numbers is ``y = r``, number ``c`` of it
-    ``x = c`` (:func:`_height_map`); ``center`` puts the grid's middle at the origin
-    and ``invert`` negates the heights."""
+    """A height map: a ``.dat`` file (line ``r`` of numbers is ``y = r``, number ``c``
+    of it ``x = c``) or a PNG image (pixel brightness, ``100 * (0.2126 R + 0.7152 G +
+    0.0722 B) / 255``, the image's last row at ``y = 0``; ``invert`` makes it
+    ``100 -`` that), as OpenSCAD reads them (:func:`_height_map`); ``center`` puts
+    the grid's middle at the origin."""
     path = _path(node)
     if path.suffix.lower() == ".png":
-        raise UnsupportedError("surface() of PNG images is not supported", node.pos)
+        grid = _image_heights(mesher, node, path)
+    else:
+        grid = _data_heights(mesher, node, path)
+    if grid is None:
+        return None
+    rows, width = grid.shape
+    vertices, triangles = _height_map(grid)
+    if node.param("center"):
+        vertices[:, 0] -= (width - 1) / 2
+        vertices[:, 1] -= (rows - 1) / 2
+    return manifold_of(vertices, triangles, node, orient=True)
+
+
+def _data_heights(mesher, node: Node, path: Path):
     try:
         text = path.read_text()
-    except OSError:
+    except (OSError, UnicodeDecodeError):
         mesher._warn(f"Can't open DAT file '{path}'.", node.pos)
         return None
     rows = []
@@ -169,20 +184,29 @@ def surface(mesher, node: Node):
             try:
                 rows.append([float(x) for x in line.replace(",", " ").split()])
             except ValueError:
-                raise BadValueError(
-                    f"surface(): {path} is not a grid of numbers", node.pos
-                ) from None
+                message = f"surface(): {path} is not a grid of numbers"
+                raise BadValueError(message, node.pos) from None
     width = min((len(r) for r in rows), default=0)
     if len(rows) < 2 or width < 2:
         return None
-    grid = np.array([r[:width] for r in rows], float)
+    return np.array([r[:width] for r in rows], float)
+
+
+def _image_heights(mesher, node: Node, path: Path):
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(path) as image:
+            rgb = np.asarray(image.convert("RGB"), float)
+    except (OSError, UnidentifiedImageError):
+        mesher._warn(f"Can't open image file '{path}'.", node.pos)
+        return None
+    heights = 100 * (rgb @ np.array([0.2126, 0.7152, 0.0722])) / 255
     if node.param("invert"):
-        grid = -grid
-    vertices, triangles = _height_map(grid)
-    if node.param("center"):
-        vertices[:, 0] -= (width - 1) / 2
-        vertices[:, 1] -= (len(rows) - 1) / 2
-    return manifold_of(vertices, triangles, node, orient=True)
+        heights = 100 - heights
+    if heights.shape[0] < 2 or heights.shape[1] < 2:
+        return None
+    return heights[::-1]  # the image's last row is y = 0
 
 
 def _height_map(grid: np.ndarray):

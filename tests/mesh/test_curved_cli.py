@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 from conftest import ROOT
 from conftest import run_cli as run
@@ -74,3 +75,21 @@ def test_mixed_dimensions_warn_as_openscad_and_strict_refuses(tmp_path):
     assert done.returncode == 0
     assert f"{model}:2:1: warning: Ignoring 2D child object for 3D operation" in done.stderr
     assert run(model, "--strict").returncode == 1
+
+
+def test_height_maps_from_data_and_images(tmp_path):
+    from PIL import Image
+
+    from reeb_scad.api import load_tree
+    from reeb_scad.mesh.meshing import mesh_tree
+
+    (tmp_path / "h.dat").write_text("1 2 3\n4 5 6\n")
+    Image.fromarray(np.array([[0, 100], [200, 255]], np.uint8)).save(tmp_path / "h.png")
+    model = tmp_path / "m.scad"
+    model.write_text('surface("h.dat");')
+    top = mesh_tree(load_tree(model).tree).mesh.vertices
+    assert top[:, 2].min() == 0 and top[:, 2].max() == 6  # a base at min(1 - 1, 0)
+    model.write_text('surface("h.png", invert=true);')
+    heights = sorted(set(np.round(mesh_tree(load_tree(model).tree).mesh.vertices[:, 2], 4)))
+    # Brightness 0..100, the last row at y = 0, inverted: 100 - 100 * v / 255.
+    assert heights[0] == -1 and heights[-1] == 100 and round(100 - 100 * 200 / 255, 4) in heights
