@@ -105,7 +105,62 @@ def polyhedron(mesher, node: Node):
                 node.pos,
             )
         triangles.extend(triangulate_face(vertices, loop))
-    return manifold_of(vertices, triangles, node, orient=True)
+    solid = manifold_of(vertices, triangles, node, orient=True)
+    if solid is not None:
+        crossing = crossing_faces(solid)
+        if crossing is not None:
+            a, b = crossing
+            raise BadValueError(
+                f"{node.call or 'polyhedron'}() intersects itself: two of its faces cross, near "
+                f"({', '.join(f'{c:g}' for c in a)}) and ({', '.join(f'{c:g}' for c in b)})",
+                node.pos,
+            )
+    return solid
+
+
+def crossing_faces(solid):
+    """Two faces of a closed mesh that meet though they share no vertex (their centres),
+    or ``None``: by the separating-axis test on the pairs whose boxes meet."""
+    from reeb_scad.contacts import touching_pairs
+
+    mesh = solid.to_mesh64()
+    vertices = np.asarray(mesh.vert_properties, float)[:, :3]
+    triangles = np.asarray(mesh.tri_verts, np.int64).reshape(-1, 3)
+    if len(triangles) < 4:
+        return None
+    corners = vertices[triangles]  # (m, 3, 3)
+    pad = 1e-9 * max(1.0, float(np.abs(vertices).max()))
+    boxes = np.stack([corners.min(axis=1) - pad, corners.max(axis=1) + pad], axis=1)
+    pairs = touching_pairs(boxes).pairs
+    if not len(pairs):
+        return None
+    shared = (triangles[pairs[:, 0], :, None] == triangles[pairs[:, 1], None, :]).any(axis=(1, 2))
+    pairs = pairs[~shared]
+    if not len(pairs):
+        return None
+    p, q = corners[pairs[:, 0]], corners[pairs[:, 1]]
+    edges_p = np.roll(p, -1, axis=1) - p
+    edges_q = np.roll(q, -1, axis=1) - q
+    normal_p = np.cross(edges_p[:, 0], edges_p[:, 1])
+    normal_q = np.cross(edges_q[:, 0], edges_q[:, 1])
+    axes = [normal_p, normal_q]
+    axes += [np.cross(edges_p[:, i], edges_q[:, j]) for i in range(3) for j in range(3)]
+    # In-plane axes, for faces in one plane (a large flat face cut into triangles).
+    axes += [np.cross(normal_p, edges_p[:, i]) for i in range(3)]
+    axes += [np.cross(normal_q, edges_q[:, i]) for i in range(3)]
+    separated = np.zeros(len(pairs), bool)
+    for axis in axes:
+        on_p = np.einsum("kij,kj->ki", p, axis)
+        on_q = np.einsum("kij,kj->ki", q, axis)
+        scale = np.linalg.norm(axis, axis=1) * pad
+        separated |= (on_p.max(axis=1) < on_q.min(axis=1) - scale) | (
+            on_q.max(axis=1) < on_p.min(axis=1) - scale
+        )
+    meeting = np.nonzero(~separated)[0]
+    if not len(meeting):
+        return None
+    k = meeting[0]
+    return tuple(p[k].mean(axis=0)), tuple(q[k].mean(axis=0))
 
 
 def triangulate_face(vertices: np.ndarray, loop: list[int]) -> list[list[int]]:
