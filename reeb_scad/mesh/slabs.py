@@ -192,18 +192,13 @@ class _Cut:
         start = np.searchsorted(owner, np.arange(loops.count))
         size = np.searchsorted(owner, np.arange(loops.count), side="right") - start
         sample = ends[start, 0]  # a point on each loop
-        low = np.minimum.reduceat(ends.min(axis=1), start)
-        high = np.maximum.reduceat(ends.max(axis=1), start)
         for j in np.unique(loop_plane):
             here = np.nonzero(loop_plane == j)[0]
             if len(here) < 2:
                 continue
-            p = sample[here]
-            a, b = boxes_holding(p, low[here], high[here])  # candidates: b's box holds a's point
-            if not len(a):
-                continue
-            contains = self._contains(p[a], here[b], start, size, ends)
-            a, b = a[contains], b[contains]
+            segments = ranges(start[here], size[here])
+            local = np.repeat(np.arange(len(here)), size[here])  # each segment's loop, here
+            a, b = loops_around(sample[here], ends[segments], local)
             depth = np.bincount(a, minlength=len(here))
             # A hole's outer loop: the innermost loop around it, one level up.
             hole = depth % 2 == 1
@@ -212,19 +207,6 @@ class _Cut:
             parent[a[pick]] = b[pick]
             region[here[hole]] = here[parent[hole]]
         return region
-
-    @staticmethod
-    def _contains(points, loops, start, size, ends) -> np.ndarray:
-        """Whether each point is inside the matching loop (crossings of a ray along +u)."""
-        seg = ranges(start[loops], size[loops])
-        which = np.repeat(np.arange(len(points)), size[loops])
-        q1, q2 = ends[seg, 0], ends[seg, 1]
-        px, py = points[which, 0], points[which, 1]
-        straddle = (q1[:, 1] > py) != (q2[:, 1] > py)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            x = q1[:, 0] + (py - q1[:, 1]) * (q2[:, 0] - q1[:, 0]) / (q2[:, 1] - q1[:, 1])
-        hits = straddle & (px < x)
-        return np.bincount(which, weights=hits, minlength=len(points)).astype(np.int64) % 2 == 1
 
     @property
     def component_count(self) -> int:
@@ -261,6 +243,66 @@ class _Cut:
             points[lone] = self.vertices[a] + (self.vertices[b] - self.vertices[a]) * t[:, None]
         arcs = np.column_stack([node_of_component[below], node_of_component[above]])
         return RawGraph(heights.astype(float), points, arcs.reshape(-1, 2).astype(np.int64))
+
+
+def loops_around(points: np.ndarray, ends: np.ndarray, owner: np.ndarray):
+    """Pairs ``(a, b)``: point ``a`` (on loop ``a``) is inside loop ``b``, ``a != b``.
+
+    ``ends`` (s, 2, 2) are the loops' segments, ``owner`` the loop of each.  A ray
+    from each point along +u crosses a loop an odd number of times when the
+    loop is around it.  Only loops whose box holds the point are asked
+    (:func:`boxes_holding`), and of each only the segments in its band of ``v``
+    around the point (a loop of ``k`` segments is cut into ``sqrt(k)`` bands), so
+    that a plate with 10^4 holes costs about 10^4 short lookups, not 10^8 tests.
+
+    >>> square = lambda x, y, r: np.array([[[x - r, y - r], [x + r, y - r]], [[x + r, y - r],
+    ...     [x + r, y + r]], [[x + r, y + r], [x - r, y + r]], [[x - r, y + r], [x - r, y - r]]])
+    >>> ends = np.concatenate([square(0, 0, 3), square(0, 0, 1), square(5, 0, 1)])
+    >>> points = np.array([[-3.0, -3.0], [-1.0, -1.0], [4.0, -1.0]])
+    >>> [(int(a), int(b)) for a, b in zip(*loops_around(points, ends, np.repeat([0, 1, 2], 4)))]
+    [(1, 0)]
+    """
+    n = len(points)
+    order = np.argsort(owner, kind="stable")
+    owner, ends = owner[order], ends[order]
+    start = np.searchsorted(owner, np.arange(n))
+    size = np.searchsorted(owner, np.arange(n), side="right") - start
+    corner_low = ends.min(axis=1)
+    corner_high = ends.max(axis=1)
+    low = np.minimum.reduceat(corner_low, start)
+    high = np.maximum.reduceat(corner_high, start)
+    a, b = boxes_holding(points, low, high)
+    if not len(a):
+        return a, b
+    # Each loop's bands of v, and the bands each of its segments lies in.
+    bands = np.maximum(1, np.sqrt(size).astype(np.int64))
+    first_band = np.concatenate([[0], np.cumsum(bands)[:-1]])
+    extent = high[:, 1] - low[:, 1]
+    step = np.where(extent > 0, extent / bands, 1.0)
+
+    def band(loop, v):
+        inside = ((v - low[loop, 1]) / step[loop]).astype(np.int64)
+        return first_band[loop] + np.clip(inside, 0, bands[loop] - 1)
+
+    lo, hi = band(owner, corner_low[:, 1]), band(owner, corner_high[:, 1])
+    count = hi - lo + 1
+    segment = np.repeat(np.arange(len(ends)), count)
+    key = ranges(lo, count)
+    by_key = np.argsort(key, kind="stable")
+    key, segment = key[by_key], segment[by_key]
+    asked = band(b, points[a, 1])
+    at = np.searchsorted(key, asked)
+    many = np.searchsorted(key, asked, side="right") - at
+    pair = np.repeat(np.arange(len(a)), many)
+    seg = segment[ranges(at, many)]
+    q1, q2 = ends[seg, 0], ends[seg, 1]
+    pu, pv = points[a[pair], 0], points[a[pair], 1]
+    straddle = (q1[:, 1] > pv) != (q2[:, 1] > pv)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = q1[:, 0] + (pv - q1[:, 1]) * (q2[:, 0] - q1[:, 0]) / (q2[:, 1] - q1[:, 1])
+    crossings = np.bincount(pair, weights=straddle & (pu < u), minlength=len(a))
+    inside = crossings.astype(np.int64) % 2 == 1
+    return a[inside], b[inside]
 
 
 def boxes_holding(points: np.ndarray, low: np.ndarray, high: np.ndarray):

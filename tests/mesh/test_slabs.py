@@ -126,21 +126,39 @@ def test_the_points_of_nodes_are_on_the_mesh():
 @settings(max_examples=200, deadline=None)
 @given(
     st.lists(
-        st.tuples(*[st.integers(-5, 5)] * 2, *[st.integers(0, 4)] * 2, *[st.integers(-5, 9)] * 2),
+        st.tuples(st.integers(0, 4), st.integers(0, 4), st.integers(3, 9), st.integers(1, 4)),
         min_size=1,
-        max_size=40,
+        max_size=25,
+        unique_by=lambda t: (t[0], t[1], t[3]),
     )
 )
-def test_the_grid_finds_every_box_that_holds_a_point(rows):
-    from reeb_scad.mesh.slabs import boxes_holding
+def test_loops_around_a_point_are_found_as_by_every_segment(rows):
+    """Regular polygons on a grid, nested about their centres or apart, against a ray
+    cast through every segment of every loop."""
+    from reeb_scad.mesh.slabs import loops_around
 
-    array = np.array(rows, float)
-    low, high, points = array[:, :2], array[:, :2] + array[:, 2:4], array[:, 4:]
-    found = set(zip(*(x.tolist() for x in boxes_holding(points, low, high))))
+    loops = []
+    for cx, cy, sides, size in rows:
+        angles = 2 * np.pi * (np.arange(sides) + 0.3) / sides
+        loops.append(
+            np.column_stack([10 * cx + size * np.cos(angles), 10 * cy + size * np.sin(angles)])
+        )
+    ends = np.concatenate([np.stack([loop, np.roll(loop, -1, axis=0)], axis=1) for loop in loops])
+    owner = np.repeat(np.arange(len(loops)), [len(loop) for loop in loops])
+    points = np.array([loop[0] for loop in loops])
+    found = set(zip(*(x.tolist() for x in loops_around(points, ends, owner))))
+
+    def inside(p, loop):
+        q1, q2 = loop, np.roll(loop, -1, axis=0)
+        straddle = (q1[:, 1] > p[1]) != (q2[:, 1] > p[1])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = q1[:, 0] + (p[1] - q1[:, 1]) * (q2[:, 0] - q1[:, 0]) / (q2[:, 1] - q1[:, 1])
+        return bool((straddle & (p[0] < u)).sum() % 2)
+
     expected = {
         (a, b)
-        for a in range(len(rows))
-        for b in range(len(rows))
-        if a != b and (low[b] <= points[a]).all() and (points[a] <= high[b]).all()
+        for a in range(len(loops))
+        for b in range(len(loops))
+        if a != b and inside(points[a], loops[b])
     }
     assert found == expected
