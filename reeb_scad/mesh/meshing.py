@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -278,6 +279,11 @@ class _Mesher:
             return None if local is None else local.transform(_affine(matrix))
         if name in ("linear_extrude", "rotate_extrude"):
             if node.param("file") is not None:
+                file = str(node.param("file"))
+                folder = Path(node.pos.file).parent if node.pos and node.pos.file else Path.cwd()
+                if not (folder / file).is_file():  # OpenSCAD: nothing, and a warning
+                    self._warn(f"Can't open DXF file '{file}'.", node.pos)
+                    return None
                 raise UnsupportedError(
                     f"{name}(file=...) reads a DXF file, which reeb-scad does not", node.pos
                 )
@@ -287,14 +293,14 @@ class _Mesher:
             extrude = extrusion.linear if name == "linear_extrude" else extrusion.rotational
             local = extrude(node, shape, self._warn)
             return None if local is None else local.transform(_affine(matrix))
+        if name == "hull":
+            return self._hull(node, matrix)
         if name == "minkowski":  # in its own frame: a sum of moved parts moves twice
-            parts = self.parts(node, 3)
-            return _minkowski(parts).transform(_affine(matrix)) if parts else None
+            total = _minkowski(self.parts(node, 3))
+            return total.transform(_affine(matrix)) if total is not None else None
         parts = self.parts(node, 3, matrix)
         if not parts:
             return None
-        if name == "hull":
-            return Manifold.batch_hull(parts)
         if name == "difference":
             if len(parts) == 1:
                 return parts[0]
@@ -302,6 +308,43 @@ class _Mesher:
         if name == "intersection":
             return Manifold.batch_boolean(parts, OpType.Intersect)
         raise UnsupportedError(f"{node.call or name}() cannot be meshed", node.pos)
+
+    def _hull(self, node: Node, matrix):
+        """The hull of the children's points: a polyhedron's own points, closed or not
+        (``hull() polyhedron(points, [[0, 1, ...]])`` is a common idiom)."""
+        from manifold3d import Manifold
+
+        points = [p for child in node.children for p in self._points(child, matrix)]
+        points = [p for p in points if len(p)]
+        if not points:
+            return None
+        return Manifold.hull_points(np.concatenate(points))
+
+    def _points(self, node: Node, matrix) -> list[np.ndarray]:
+        if node.modifier == "%" or self.dimension(node) != 3:
+            return []
+        if node.name == "polyhedron":
+            points = node.param("points")
+            try:
+                local = np.array([[to_float(c) for c in p] for p in points], float)
+            except (TypeError, ValueError):
+                local = np.zeros((0, 3))
+            if local.ndim != 2 or local.shape[1:] != (3,) or not np.isfinite(local).all():
+                return []
+            affine = _affine(matrix)
+            return [local @ affine[:, :3].T + affine[:, 3]]
+        if node.name in UNIONS:
+            return [p for child in node.children for p in self._points(child, matrix)]
+        if node.name == "multmatrix":
+            m = node.param("m")
+            if not np.isfinite(np.array(m, dtype=np.float64)).all():
+                return []
+            inner = _product(matrix, m)
+            return [p for child in node.children for p in self._points(child, inner)]
+        solid = self.solid(node, matrix)
+        if solid is None or solid.is_empty():
+            return []
+        return [np.asarray(solid.to_mesh64().vert_properties, float)[:, :3]]
 
     def _resized(self, node: Node, matrix):
         """OpenSCAD's resize: scale about the origin, new size over old, ``auto`` by the largest.
@@ -345,10 +388,12 @@ def _box(node: Node, matrix):
 
 
 def _minkowski(parts):
+    """The Minkowski sum of the parts that are not empty, as OpenSCAD skips those."""
+    parts = [p for p in parts if not p.is_empty()]
+    if not parts:
+        return None
     total = parts[0]
     for other in parts[1:]:
-        if total.is_empty() or other.is_empty():
-            continue
         total = total.minkowski_sum(other)
     return total
 

@@ -220,10 +220,11 @@ def _minkowski(node: Node, parts):
     """The Minkowski sum of convex 2D shapes: the hull of the sums of their vertices."""
     from manifold3d import CrossSection
 
+    parts = [p for p in parts if not p.is_empty()]  # OpenSCAD skips empty ones
+    if not parts:
+        return None
     total = parts[0]
     for other in parts[1:]:
-        if total.is_empty() or other.is_empty():
-            continue
         if not (_is_convex(total) and _is_convex(other)):
             raise UnsupportedError(
                 f"{node.call or 'minkowski'}() of 2D shapes that are not convex is not supported",

@@ -45,12 +45,33 @@ def manifold_of(vertices, triangles, node: Node, *, orient: bool = False):
     try:
         solid = Manifold(Mesh64(merged, np.ascontiguousarray(triangles, np.uint64)))
     except Exception:  # manifold3d.ManifoldError: not an oriented 2-manifold
+        solid = _reoriented(merged, triangles) if orient else None
+    if solid is None:
         raise BadValueError(
             f"{node.call or node.name}() is not a closed surface: every edge must join "
             "exactly two faces, in opposite directions",
             node.pos,
-        ) from None
+        )
     return solid
+
+
+def _reoriented(vertices: np.ndarray, triangles: np.ndarray):
+    """A closed surface whose faces disagree on which side is out, made to agree (as
+    OpenSCAD's CGAL accepts it), or ``None`` when it is not closed."""
+    import trimesh
+    from manifold3d import Manifold, Mesh64
+
+    mesh = trimesh.Trimesh(vertices, triangles, process=False)
+    if not mesh.is_watertight:
+        return None
+    trimesh.repair.fix_winding(mesh)
+    faces = np.asarray(mesh.faces, np.int64)
+    if _signed_volume(vertices, faces) < 0:
+        faces = faces[:, ::-1]
+    try:
+        return Manifold(Mesh64(vertices, np.ascontiguousarray(faces, np.uint64)))
+    except Exception:
+        return None
 
 
 def _signed_volume(vertices: np.ndarray, triangles: np.ndarray) -> float:

@@ -138,6 +138,15 @@ PROGRAMS = {
         'linear_extrude(1) text("Hg", halign="right", valign="bottom");',
         PLANAR,
     ),
+    "minkowski of an empty child": (
+        "minkowski() { cube([1, 1, -0.2]); sphere(1, $fn=8); }",
+        SAME,
+    ),
+    "hull of an open polyhedron": (
+        "hull() { translate([1, 1, 0]) polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],"
+        " [[0, 1, 2, 3]]); cylinder(1, 1, 1); }",
+        SAME,
+    ),
     "post": ("union() { cylinder(h=1, r=2); translate([0, 0, 1]) sphere(1); }", SAME),
     "2D hull": (
         "linear_extrude(height=1) hull() { circle(1); translate([3, 0]) circle(0.5); }",
