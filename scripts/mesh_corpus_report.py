@@ -80,6 +80,11 @@ def openscad_export(path: Path, env: dict, limit: float, cache: Path | None, off
     return row
 
 
+def cached(path: Path, cache: Path) -> bool:
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()[:16]
+    return (cache / f"{path.stem}-{digest}.json").exists()
+
+
 def measure(name: str, env: dict, limit: float, cache: Path | None = None) -> dict:
     path = CORPUS / name
     row: dict = {"name": name}
@@ -187,6 +192,9 @@ def main() -> None:
         "--cache", type=Path, default=None, help="keep OpenSCAD's exports here, for re-runs"
     )
     parser.add_argument(
+        "--cached-only", action="store_true", help="only the files whose export is cached"
+    )
+    parser.add_argument(
         "--report-only", nargs="*", type=Path, metavar="ROWS", help="report saved rows (JSON files)"
     )
     args = parser.parse_args()
@@ -205,6 +213,8 @@ def main() -> None:
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     names = [n for n in (CORPUS / "inputs.txt").read_text().split("\n")[:-1] if args.only in n]
     names = names[args.start : args.stop]
+    if args.cached_only:
+        names = [n for n in names if cached(CORPUS / n, args.cache)]
     rows = []
     for number, name in enumerate(names, 1):
         rows.append(measure(name, env, args.limit, args.cache))

@@ -17,6 +17,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from openscad import export, openscad
 from oracle import close_graphs
+from peers import cereeberus_graph
 
 from reeb_scad.api import mesh_reeb_graph, parse_tree
 from reeb_scad.errors import BadValueError, InputFileError
@@ -175,6 +176,18 @@ def _nearest(a: np.ndarray, b: np.ndarray) -> float:
     return worst
 
 
+def _genera(mesh) -> list[int]:
+    labels = mesh.components()
+    genera = []
+    for part in range(labels.max() + 1):
+        inside = labels == part
+        v = int(inside.sum())
+        e = int(inside[mesh.edges.endpoints[:, 0]].sum())
+        f = int(inside[mesh.triangles[:, 0]].sum())
+        genera.append((2 - (v - e + f)) // 2)
+    return sorted(genera)
+
+
 def _describe(graph) -> list:
     return sorted((round(d["height"], 4), d["kind"]) for _, d in graph.nodes(data=True))
 
@@ -195,6 +208,12 @@ def check_against_openscad(source: str, kind: str, workdir) -> None:
     if kind != STRETCHED:
         # abs: OpenSCAD writes a polyhedron given inside out as it is; we turn it out.
         assert ours.volume() == pytest.approx(abs(theirs.volume()), rel=1e-4)
+    assert np.allclose(ours.vertices.min(axis=0), theirs.vertices.min(axis=0), atol=tol)
+    assert np.allclose(ours.vertices.max(axis=0), theirs.vertices.max(axis=0), atol=tol)
+    assert _genera(ours) == _genera(theirs)  # the parts, and the genus of each
+    if len(theirs.triangles) <= 3000:  # and software nobody here wrote, on OpenSCAD's mesh
+        mine, peer = mesh_reeb_graph(ours, 2), cereeberus_graph(theirs, 2)
+        assert close_graphs(mine, peer, tol), (_describe(mine), _describe(peer))
     for axis in range(3):
         for domain in ("solid", "surface"):
             mine = mesh_reeb_graph(ours, axis, domain=domain)
