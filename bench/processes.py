@@ -6,6 +6,8 @@ its own and nothing one case leaves behind reaches the next.
 
 from __future__ import annotations
 
+import os
+import signal
 import subprocess
 import sys
 import time
@@ -25,18 +27,29 @@ _WRAPPER = (
 
 
 def whole_process(command: list[str], cwd: Path, timeout: float = 1800) -> tuple[float, float, int]:
-    """(seconds, peak MB, exit status) of a command as a whole process."""
+    """(seconds, peak MB, exit status) of a command as a whole process.
+
+    Past ``timeout`` the command and everything it started are stopped, and
+    :class:`subprocess.TimeoutExpired` is raised.
+    """
     start = time.perf_counter()
-    done = subprocess.run(
+    child = subprocess.Popen(
         [sys.executable, "-c", _WRAPPER, *command],
         cwd=cwd,
-        capture_output=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
         text=True,
-        timeout=timeout,
         env=ENV,
+        start_new_session=True,  # a group of its own, to stop whole
     )
+    try:
+        out, _ = child.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(child.pid, signal.SIGKILL)
+        child.communicate()
+        raise
     seconds = time.perf_counter() - start
-    status, peak = done.stdout.split()
+    status, peak = out.split()
     return seconds, int(peak) / 1024, int(status)
 
 
