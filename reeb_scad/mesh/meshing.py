@@ -1,10 +1,12 @@
 """A model to a closed triangle mesh with manifold3d (float64 vertices).
 
 Two routes: :func:`mesh_boxes` unites the model's boxes; :func:`mesh_tree`
-evaluates its CSG tree with manifold3d's own booleans and transforms, an
-evaluation independent of the exact one in :mod:`reeb_scad.csg.boxes`.
-:func:`mesh_model` takes the tree wherever it cuts or turns, so that the
-mesh method is a second opinion on the booleans, not a copy of them.
+meshes its CSG tree, every node of it, with OpenSCAD's tessellation
+(:mod:`reeb_scad.mesh.tessellation`) and manifold3d's own booleans and
+transforms, an evaluation independent of the exact one in
+:mod:`reeb_scad.csg.boxes`.  :func:`mesh_model` takes the tree for a model
+that is not boxes, and wherever a box tree cuts or turns, so that on boxes
+the mesh method is a second opinion on the booleans, not a copy of them.
 """
 
 from __future__ import annotations
