@@ -21,10 +21,6 @@ from reeb_scad.scad.builtin_functions import cos_degrees, sin_degrees
 from reeb_scad.values import to_float
 
 
-def _fragment_parameters(node: Node) -> tuple[float, float, float]:
-    return tuple(to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
-
-
 def linear(node: Node, shape, warn):
     """The extrusion of ``shape`` (a CrossSection) that ``node`` says, or ``None``.
 
@@ -48,12 +44,12 @@ def linear(node: Node, shape, warn):
     elif twist != 0:
         r = float(np.sqrt(max((c**2).sum(axis=1).max() for c in contours)))
         slices = tessellation.helix_slices(
-            r, height, twist, *_fragment_parameters(node), scale=float(scale.max())
+            r, height, twist, *tessellation.parameters(node), scale=float(scale.max())
         )
     elif scale[0] != scale[1]:
         points = np.concatenate(contours)
         shift = float(np.sqrt((((scale - 1) * points) ** 2).sum(axis=1).max()))
-        fn, fs, _ = _fragment_parameters(node)
+        fn, fs, _ = tessellation.parameters(node)
         slices = tessellation.stretch_slices(shift, height, fn, fs)
     else:
         slices = 1
@@ -109,7 +105,7 @@ def rotational(node: Node, shape, warn):
     if not math.isfinite(angle) or angle == 0:
         return None
     full = abs(angle) >= 360
-    fn, fs, fa = _fragment_parameters(node)
+    fn, fs, fa = tessellation.parameters(node)
     segments = tessellation.revolve_segments(float(np.abs(xs).max()), angle, fn, fs, fa)
     if full:
         angles = [180.0 - 360.0 * i / segments for i in range(segments)]

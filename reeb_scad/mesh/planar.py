@@ -27,8 +27,7 @@ PLANAR = frozenset({"square", "circle", "polygon", "text", "offset", "projection
 
 def fragments_of(node: Node, r: float) -> int:
     """The fragments of a circle of radius ``r`` under the node's ``$fn``, ``$fs``, ``$fa``."""
-    fn, fs, fa = (to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
-    return tessellation.fragments(r, fn, fs, fa)
+    return tessellation.fragments(r, *tessellation.parameters(node))
 
 
 def cross_section(mesher, node: Node):
@@ -237,7 +236,8 @@ def _minkowski(node: Node, parts):
 
 
 def _is_convex(shape) -> bool:
-    return abs(shape.hull().area() - shape.area()) <= 1e-9 * max(shape.hull().area(), 1.0)
+    hull = shape.hull().area()
+    return abs(hull - shape.area()) <= 1e-9 * max(hull, 1.0)
 
 
 def _resized(node: Node, shape):

@@ -79,16 +79,12 @@ def _signed_volume(vertices: np.ndarray, triangles: np.ndarray) -> float:
     return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6)
 
 
-def _fragment_parameters(node: Node) -> tuple[float, float, float]:
-    return tuple(to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
-
-
 def sphere(mesher, node: Node):
     r = to_float(node.param("r"))
     if not r > 0 or not np.isfinite(r):
         return None
     vertices, triangles = tessellation.sphere(
-        r, tessellation.fragments(r, *_fragment_parameters(node))
+        r, tessellation.fragments(r, *tessellation.parameters(node))
     )
     return manifold_of(vertices, triangles, node)
 
@@ -99,7 +95,7 @@ def cylinder(mesher, node: Node):
         return None
     if not np.isfinite([h, r1, r2]).all():
         return None
-    n = tessellation.fragments(max(r1, r2), *_fragment_parameters(node))
+    n = tessellation.fragments(max(r1, r2), *tessellation.parameters(node))
     vertices, triangles = tessellation.cylinder(h, r1, r2, bool(node.param("center")), n)
     return manifold_of(vertices, triangles, node)
 

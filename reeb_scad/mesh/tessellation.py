@@ -33,9 +33,16 @@ import math
 import numpy as np
 
 from reeb_scad.scad.builtin_functions import cos_degrees, sin_degrees
+from reeb_scad.values import to_float
 
 #: Below this radius a circle is a triangle, whatever ``$fn``, ``$fa``, ``$fs`` say.
 GRID_FINE = 2.0**-20
+
+
+def parameters(node) -> tuple[float, float, float]:
+    """A CSG node's ``$fn``, ``$fs`` and ``$fa``, as doubles (OpenSCAD's defaults where
+    the node has none: 0, 2 and 12)."""
+    return tuple(to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
 
 
 def fragments(r: float, fn: float, fs: float, fa: float) -> int:

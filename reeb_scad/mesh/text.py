@@ -51,8 +51,7 @@ def text_outline(node: Node):
         return CrossSection()
     font = _font(str(node.param("font") or DEFAULT_FONT), node)
     scale = size / 100000  # model units a 26.6 step
-    fn, fs, fa = (to_float(node.param(p, d)) for p, d in (("$fn", 0), ("$fs", 2), ("$fa", 12)))
-    pieces = max(tessellation.fragments(size, fn, fs, fa) // 8 + 1, 2)
+    pieces = max(tessellation.fragments(size, *tessellation.parameters(node)) // 8 + 1, 2)
     spacing = to_float(node.param("spacing", 1))
     placed = font.shape(
         string,
