@@ -64,28 +64,8 @@ def linear(node: Node, shape, warn):
         z = np.full(len(profile), bottom + height * i / slices)
         layers.append(np.column_stack([turned * factor, z]))
     vertices = np.concatenate(layers)
-    count = len(profile)
-    triangles = []
-    start = 0
-    for contour in contours:
-        n = len(contour)
-        a = start + np.arange(n)
-        b = start + (np.arange(n) + 1) % n
-        for i in range(slices):
-            lo, hi = i * count, (i + 1) * count
-            # Each side quad is split along its shorter diagonal (the first on a tie).
-            rising = np.linalg.norm(vertices[a + lo] - vertices[b + hi], axis=1)
-            falling = np.linalg.norm(vertices[b + lo] - vertices[a + hi], axis=1)
-            first = (rising <= falling)[:, None]
-            one = [np.stack([a + lo, b + lo, b + hi], 1), np.stack([a + lo, b + hi, a + hi], 1)]
-            two = [np.stack([a + lo, b + lo, a + hi], 1), np.stack([b + lo, b + hi, a + hi], 1)]
-            triangles += [np.where(first, x, y) for x, y in zip(one, two)]
-        start += n
-    from manifold3d import triangulate
-
-    cap = np.asarray(triangulate(contours), np.int64)
-    triangles += [cap[:, ::-1], cap + slices * count]
-    return manifold_of(vertices, np.concatenate(triangles), node, orient=True)
+    triangles = _swept(contours, vertices, slices + 1, closed=False, shorter=True)
+    return manifold_of(vertices, triangles, node, orient=True)
 
 
 def rotational(node: Node, shape, warn):
@@ -118,33 +98,44 @@ def rotational(node: Node, shape, warn):
 
 def _revolved(contours, turns: np.ndarray, closed: bool):
     """Vertices and triangles of contours swept through the given (cos, sin) turns."""
-    from manifold3d import triangulate
-
     profile = np.concatenate(contours)
-    count = len(profile)
     rings = len(turns)
     # Vertex (k, s): profile point k at turn s.
     x, y = profile[:, 0], profile[:, 1]
     vertices = np.stack(
-        [np.outer(turns[:, 0], x), np.outer(turns[:, 1], x), np.broadcast_to(y, (rings, count))],
+        [np.outer(turns[:, 0], x), np.outer(turns[:, 1], x), np.broadcast_to(y, (rings, len(x)))],
         axis=-1,
     ).reshape(-1, 3)
-    steps = rings if closed else rings - 1
+    return vertices, _swept(contours, vertices, rings, closed=closed, shorter=False)
+
+
+def _swept(contours, vertices: np.ndarray, rings: int, *, closed: bool, shorter: bool):
+    """The triangles of contours swept through ``rings`` layers of vertices (layer
+    ``s`` holds every contour's points in turn): two a side quad, split from an edge's
+    first point below to its second above, or (``shorter``) along the quad's shorter
+    diagonal, that one on a tie; the last layer joined to the first when ``closed``,
+    else both capped."""
+    from manifold3d import triangulate
+
+    count = sum(len(c) for c in contours)
     triangles = []
     start = 0
     for contour in contours:
         n = len(contour)
-        k = start + np.arange(n)
-        k_next = start + (np.arange(n) + 1) % n
-        for s in range(steps):
-            t = (s + 1) % rings
-            a, b = s * count + k, s * count + k_next
-            c, d = t * count + k_next, t * count + k
-            triangles.append(np.stack([a, b, c], axis=1))
-            triangles.append(np.stack([a, c, d], axis=1))
+        a = start + np.arange(n)
+        b = start + (np.arange(n) + 1) % n
+        for s in range(rings if closed else rings - 1):
+            lo, hi = s * count, (s + 1) % rings * count
+            one = [np.stack([a + lo, b + lo, b + hi], 1), np.stack([a + lo, b + hi, a + hi], 1)]
+            if shorter:
+                rising = np.linalg.norm(vertices[a + lo] - vertices[b + hi], axis=1)
+                falling = np.linalg.norm(vertices[b + lo] - vertices[a + hi], axis=1)
+                two = [np.stack([a + lo, b + lo, a + hi], 1), np.stack([b + lo, b + hi, a + hi], 1)]
+                first = (rising <= falling)[:, None]
+                one = [np.where(first, x, y) for x, y in zip(one, two)]
+            triangles += one
         start += n
     if not closed:
         cap = np.asarray(triangulate(contours), np.int64)
-        triangles.append(cap[:, ::-1])
-        triangles.append(cap + (rings - 1) * count)
-    return vertices, np.concatenate(triangles)
+        triangles += [cap[:, ::-1], cap + (rings - 1) * count]
+    return np.concatenate(triangles)
