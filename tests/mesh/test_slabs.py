@@ -62,15 +62,16 @@ def _graphs(mesh, axis):
 @settings(max_examples=150, deadline=None)
 @given(models("integer"), AXIS)
 def test_both_graphs_equal_the_exact_sweeps_on_boxes(boxes, axis):
-    assume(no_thin_contacts(boxes))
-    surface, solid = _graphs(mesh_boxes(boxes).mesh, axis)
-    assert same_graph(solid, reeb_scad.reeb_graph(boxes, axis, method="sweep"))
-    assert same_graph(surface, reeb_scad.reeb_graph(boxes, axis, "surface", method="sweep"))
+    _equal_to_the_exact_sweeps(boxes, axis)
 
 
 @settings(max_examples=60, deadline=None)
 @given(models("millesimal"), AXIS)
 def test_both_graphs_equal_the_exact_sweeps_in_general_position(boxes, axis):
+    _equal_to_the_exact_sweeps(boxes, axis)
+
+
+def _equal_to_the_exact_sweeps(boxes, axis):
     assume(no_thin_contacts(boxes))
     surface, solid = _graphs(mesh_boxes(boxes).mesh, axis)
     assert same_graph(solid, reeb_scad.reeb_graph(boxes, axis, method="sweep"))
