@@ -85,13 +85,11 @@ def read_off(data: bytes) -> tuple[np.ndarray, np.ndarray] | None:
     """
     from reeb_scad.mesh.shapes import triangulate_face
 
-    lines = [line.split(b"#", 1)[0].split() for line in data.splitlines()]
-    lines = [line for line in lines if line]
-    if not lines or lines[0][0] != b"OFF" or (len(lines) < 2 and len(lines[0]) < 3):
+    header = _off_header(data)
+    if header is None:
         return None
-    counts, body = (lines[0][1:], lines[1:]) if len(lines[0]) > 1 else (lines[1], lines[2:])
+    nv, nf, body = header
     try:
-        nv, nf = int(counts[0]), int(counts[1])
         vertices = np.array([[float(x) for x in line[:3]] for line in body[:nv]], float)
         faces = [[int(x) for x in line[1 : 1 + int(line[0])]] for line in body[nv : nv + nf]]
     except (IndexError, ValueError):
@@ -123,18 +121,10 @@ def check_off_counts(data: bytes, name: str) -> None:
     reeb_scad.errors.InputFileError: t.off: error: the OFF header promises 1000 vertices \
 and 1 face, but the file holds only 3 numbers after it
     """
-    lines = [line.split(b"#", 1)[0].split() for line in data.splitlines()]
-    lines = [line for line in lines if line]
-    if not lines or lines[0][0] != b"OFF":
+    header = _off_header(data)
+    if header is None:
         return
-    if len(lines[0]) > 1:  # "OFF V F E" on one line
-        counts, body = lines[0][1:], lines[1:]
-    else:
-        counts, body = (lines[1] if len(lines) > 1 else []), lines[2:]
-    try:
-        vertices, faces = int(counts[0]), int(counts[1])
-    except (IndexError, ValueError):
-        return
+    vertices, faces, body = header
     if vertices < 0 or faces < 0:
         return
     said = (
@@ -150,6 +140,23 @@ and 1 face, but the file holds only 3 numbers after it
         raise InputFileError(
             f"{said}, but {len(body)} lines of vertices and faces follow it", file=name
         )
+
+
+def _off_header(data: bytes) -> tuple[int, int, list] | None:
+    """An OFF file's vertex and face counts, and its lines after them (comments and
+    blank lines dropped, each split into words); ``None`` when it has no such header."""
+    lines = [line.split(b"#", 1)[0].split() for line in data.splitlines()]
+    lines = [line for line in lines if line]
+    if not lines or lines[0][0] != b"OFF":
+        return None
+    if len(lines[0]) > 1:  # "OFF V F E" on one line
+        counts, body = lines[0][1:], lines[1:]
+    else:
+        counts, body = (lines[1] if len(lines) > 1 else []), lines[2:]
+    try:
+        return int(counts[0]), int(counts[1]), body
+    except (IndexError, ValueError):
+        return None
 
 
 def _count(n: int, one: str, many: str) -> str:
