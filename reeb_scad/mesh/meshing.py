@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -21,7 +20,7 @@ from reeb_scad.csg.tree import IDENTITY, UNIONS, Node
 from reeb_scad.errors import BadValueError, Diagnostic, UnsupportedError
 from reeb_scad.mesh import extrusion
 from reeb_scad.mesh.planar import PLANAR, cross_section, fixed_point
-from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES
+from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES, file_of
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
 from reeb_scad.values import add, divide, multiply, to_float
 
@@ -281,10 +280,8 @@ class _Mesher:
             return None if local is None else local.transform(_affine(matrix))
         if name in ("linear_extrude", "rotate_extrude"):
             if node.param("file") is not None:
-                file = str(node.param("file"))
-                folder = Path(node.pos.file).parent if node.pos and node.pos.file else Path.cwd()
-                if not (folder / file).is_file():  # OpenSCAD: nothing, and a warning
-                    self._warn(f"Can't open DXF file '{file}'.", node.pos)
+                if not file_of(node).is_file():  # OpenSCAD: nothing, and a warning
+                    self._warn(f"Can't open DXF file '{node.param('file')}'.", node.pos)
                     return None
                 raise UnsupportedError(
                     f"{name}(file=...) reads a DXF file, which reeb-scad does not", node.pos

@@ -207,7 +207,7 @@ def import_(mesher, node: Node):
     """A 3D mesh file, found next to the file that imports it."""
     import trimesh
 
-    path = _path(node)
+    path = file_of(node)
     if path.suffix.lower() in IMPORTS_2D:
         raise UnsupportedError(f"import() of {path.suffix} files is not supported", node.pos)
     if not path.is_file():
@@ -228,7 +228,7 @@ def surface(mesher, node: Node):
     0.0722 B) / 255``, the image's last row at ``y = 0``; ``invert`` makes it
     ``100 -`` that), as OpenSCAD reads them (:func:`_height_map`); ``center`` puts
     the grid's middle at the origin."""
-    path = _path(node)
+    path = file_of(node)
     if path.suffix.lower() == ".png":
         grid = _image_heights(mesher, node, path)
     else:
@@ -306,7 +306,9 @@ def _height_map(grid: np.ndarray):
     return vertices, np.concatenate(faces)
 
 
-def _path(node: Node) -> Path:
+def file_of(node: Node) -> Path:
+    """The file a node reads (``import``, ``surface``, an extrusion's DXF), found next to
+    the file that names it, as OpenSCAD finds it."""
     name = str(node.param("file"))
     folder = Path(node.pos.file).parent if node.pos is not None and node.pos.file else Path.cwd()
     return folder / name
