@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import networkx as nx
 import numpy as np
 
 from reeb_scad import methods
@@ -14,6 +14,9 @@ from reeb_scad.model import Model, as_boxes
 from reeb_scad.scad import evaluate_tree, parse_program
 from reeb_scad.scad.evaluate import Evaluation, model_of
 from reeb_scad.scad.parser import read_source
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 __all__ = ["load", "load_tree", "mesh_reeb_graph", "parse", "parse_tree", "reeb_graph"]
 

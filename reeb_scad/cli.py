@@ -290,7 +290,7 @@ def _run(args: argparse.Namespace) -> int:
             return 1
         with _stage("computing the Reeb graph of the mesh"):
             result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)
-        graph = result.graph()
+        graph = result.arrays()
         size = f"{len(mesh.triangles)} triangles"
         return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
     parser_module.MAX_INPUT = args.max_input * 2**20  # for included files too
@@ -352,7 +352,7 @@ def _run(args: argparse.Namespace) -> int:
         )
     if not _report(result.diagnostics, args.strict):
         return 1
-    graph = result.graph()
+    graph = result.arrays()
     if args.trace:
         from reeb_scad.trace import format_trace
 

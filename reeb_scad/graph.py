@@ -5,18 +5,26 @@ paths on a mesh) produces a :class:`RawGraph` of nodes at heights and arcs
 between them; this module turns it into the graph users get: regular nodes (one arc below, one
 above) removed, parallel arcs kept, nodes numbered in height order and given
 ``height``, ``kind``, ``down``, ``up`` and a representative point ``x, y, z``.
+
+That graph is first an :class:`ArrayGraph`, which the writers read as they
+read a networkx graph; networkx itself (a third of a second to import) is
+loaded only when a networkx graph is asked for, so that the command line
+starts without it.
 """
 
 from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import networkx as nx
 import numpy as np
 
-from reeb_scad.connectivity import UnionFind
+from reeb_scad.connectivity import UnionFind, label_components
 from reeb_scad.gcpause import paused_gc
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 KINDS = ("min", "max", "join", "split", "saddle")
 
@@ -51,9 +59,97 @@ def node_kind(down: int, up: int) -> str:
     return "saddle"
 
 
-def build_graph(
+class ArrayGraph:
+    """The user-facing Reeb graph as arrays, read like a networkx ``MultiDiGraph``.
+
+    It answers what the writers ask of a graph (``graph.graph``,
+    ``nodes(data=...)``, ``edges(keys=..., data=...)``, the counts) and
+    :meth:`to_networkx` gives the networkx graph.  Nodes are 0..n-1 in height
+    order; ``arcs`` (m, 2) are sorted, so parallel arcs are neighbours.
+
+    Examples
+    --------
+    >>> graph = build_arrays(RawGraph([0.0, 1.0], [(0, 0, 0), (0, 0, 1)], [(0, 1)]),
+    ...                      axis="z", domain="solid", method="sweep")
+    >>> list(graph.nodes(data="kind")), list(graph.edges(keys=True))
+    ([(0, 'min'), (1, 'max')], [(0, 1, 0)])
+    >>> graph.to_networkx().nodes[1]["height"]
+    1.0
+    """
+
+    def __init__(self, attributes: dict, heights, points, down, up, arcs: np.ndarray) -> None:
+        self.graph = attributes
+        self._heights, self._points = heights, points
+        self._down, self._up = down, up
+        self.arcs = arcs
+
+    def number_of_nodes(self) -> int:
+        return len(self._heights)
+
+    def number_of_edges(self) -> int:
+        return len(self.arcs)
+
+    def is_directed(self) -> bool:
+        return True
+
+    def is_multigraph(self) -> bool:
+        return True
+
+    def __len__(self) -> int:
+        return len(self._heights)
+
+    def __iter__(self):
+        return iter(range(len(self._heights)))
+
+    def node_attributes(self) -> list[dict]:
+        """Each node's attributes, as the networkx graph holds them."""
+        kinds = [node_kind(a, b) for a, b in zip(self._down, self._up)]
+        return [
+            {"height": hi, "kind": k, "down": di, "up": ui, "x": pi[0], "y": pi[1], "z": pi[2]}
+            for hi, k, di, ui, pi in zip(self._heights, kinds, self._down, self._up, self._points)
+        ]
+
+    def nodes(self, data: bool | str = False):
+        """Node numbers; with ``data=True`` (node, attributes), with a name (node, value)."""
+        if data is False:
+            return iter(self)
+        if data == "kind":  # what the summaries count: no dicts needed
+            return enumerate(node_kind(a, b) for a, b in zip(self._down, self._up))
+        attributes = self.node_attributes()
+        if data is True:
+            return enumerate(attributes)
+        return enumerate(a.get(data) for a in attributes)
+
+    def edges(self, keys: bool = False, data: bool = False):
+        """Arcs (u, v), with their key among parallel arcs and an empty attribute dict."""
+        arcs = self.arcs.tolist()
+        if not keys and not data:
+            return map(tuple, arcs)
+        out, previous, key = [], None, 0
+        for u, v in arcs:
+            key = key + 1 if (u, v) == previous else 0
+            previous = (u, v)
+            edge = (u, v, key) if keys else (u, v)
+            out.append((*edge, {}) if data else edge)
+        return iter(out)
+
+    def component_count(self) -> int:
+        """Connected components, arcs taken both ways."""
+        return int(label_components(len(self), self.arcs).max(initial=-1)) + 1
+
+    def to_networkx(self) -> nx.MultiDiGraph:
+        """The same graph as a networkx ``MultiDiGraph`` (what the API returns)."""
+        import networkx as nx
+
+        graph = nx.MultiDiGraph(**self.graph)
+        with paused_gc():  # millions of attribute dicts, no cycles
+            _fill(graph, self.node_attributes(), self.arcs.tolist())
+        return graph
+
+
+def build_arrays(
     raw: RawGraph, *, axis: str, domain: str, method: str, keep_regular: bool = False
-) -> nx.MultiDiGraph:
+) -> ArrayGraph:
     """The user-facing graph of a :class:`RawGraph` (see the module docstring).
 
     ``keep_regular`` leaves nodes with one arc below and one above in place,
@@ -75,16 +171,22 @@ def build_graph(
     arcs = arcs[np.argsort(arcs[:, 0] * len(order) + arcs[:, 1], kind="stable")]
     down = np.bincount(arcs[:, 1], minlength=len(order))
     up = np.bincount(arcs[:, 0], minlength=len(order))
-    graph = nx.MultiDiGraph(axis=axis, domain=domain, method=method)
-    with paused_gc():  # millions of attribute dicts, no cycles
-        h, p, d, u = heights[order].tolist(), points[order].tolist(), down.tolist(), up.tolist()
-        kinds = [node_kind(a, b) for a, b in zip(d, u)]
-        attributes = [
-            {"height": hi, "kind": k, "down": di, "up": ui, "x": pi[0], "y": pi[1], "z": pi[2]}
-            for hi, k, di, ui, pi in zip(h, kinds, d, u, p)
-        ]
-        _fill(graph, attributes, arcs.tolist())
-    return graph
+    attributes = {"axis": axis, "domain": domain, "method": method}
+    h, p = heights[order].tolist(), points[order].tolist()
+    return ArrayGraph(attributes, h, p, down.tolist(), up.tolist(), arcs)
+
+
+def as_networkx(graph: nx.MultiDiGraph | ArrayGraph) -> nx.MultiDiGraph:
+    """The graph as networkx holds it (an :class:`ArrayGraph` converted, others as given)."""
+    return graph.to_networkx() if isinstance(graph, ArrayGraph) else graph
+
+
+def build_graph(
+    raw: RawGraph, *, axis: str, domain: str, method: str, keep_regular: bool = False
+) -> nx.MultiDiGraph:
+    """:func:`build_arrays` as a networkx graph."""
+    arrays = build_arrays(raw, axis=axis, domain=domain, method=method, keep_regular=keep_regular)
+    return arrays.to_networkx()
 
 
 def _height_order(heights: np.ndarray, points: np.ndarray, kept: np.ndarray) -> np.ndarray:
@@ -150,12 +252,16 @@ def _splice_regular(arcs: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarra
     return np.stack([start_arcs[:, 0], end], axis=1), ~regular
 
 
-def loop_count(graph: nx.MultiGraph | nx.MultiDiGraph) -> int:
+def loop_count(graph: nx.MultiGraph | nx.MultiDiGraph | ArrayGraph) -> int:
     """Independent cycles (first Betti number): arcs - nodes + components."""
     return graph.number_of_edges() - graph.number_of_nodes() + component_count(graph)
 
 
-def component_count(graph: nx.MultiGraph | nx.MultiDiGraph) -> int:
+def component_count(graph: nx.MultiGraph | nx.MultiDiGraph | ArrayGraph) -> int:
+    if isinstance(graph, ArrayGraph):
+        return graph.component_count()
+    import networkx as nx
+
     if graph.is_directed():
         return nx.number_weakly_connected_components(graph)
     return nx.number_connected_components(graph)
@@ -199,6 +305,8 @@ def equivalent(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, exact_up_to: int = 300)
     Exact (VF2) up to ``exact_up_to`` nodes; beyond that, equal node
     signatures, arc counts and Weisfeiler-Lehman hashes (VF2 is too slow there).
     """
+    import networkx as nx
+
     if signature(g1) != signature(g2) or g1.number_of_edges() != g2.number_of_edges():
         return False
     if g1.number_of_nodes() <= exact_up_to:
@@ -209,6 +317,8 @@ def equivalent(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, exact_up_to: int = 300)
 
 
 def _wl_hash(graph: nx.MultiDiGraph) -> str:
+    import networkx as nx
+
     simple = nx.DiGraph()
     for node, data in graph.nodes(data=True):
         simple.add_node(node, label=f"{data['height']!r}/{data['kind']}")

@@ -25,16 +25,19 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import TYPE_CHECKING
 
-import networkx as nx
 import numpy as np
 
 from reeb_scad.axes import AXES, axis_index, plane_axes
 from reeb_scad.errors import Diagnostic
 from reeb_scad.gcpause import paused_gc
-from reeb_scad.graph import RawGraph, build_graph, contract_flat_arcs
+from reeb_scad.graph import ArrayGraph, RawGraph, build_arrays, contract_flat_arcs
 from reeb_scad.model import Model
 from reeb_scad.text import number, plural
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 DOMAINS = ("solid", "surface")
 
@@ -74,9 +77,13 @@ class MethodResult:
     route: str = ""  # with method "auto": the method it took, and why
 
     def graph(self) -> nx.MultiDiGraph:
-        """The user-facing graph (:func:`~reeb_scad.graph.build_graph`), with the
-        diagnostics in ``graph.graph["warnings"]``."""
-        graph = build_graph(
+        """The user-facing graph as networkx builds it; see :meth:`arrays`."""
+        return self.arrays().to_networkx()
+
+    def arrays(self) -> ArrayGraph:
+        """The user-facing graph (:func:`~reeb_scad.graph.build_arrays`), with the
+        diagnostics in ``graph.graph["warnings"]``: what the writers read."""
+        graph = build_arrays(
             self.raw,
             axis=AXES[self.axis],
             domain=self.domain,

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from reeb_scad.graph import KINDS, component_count, loop_count
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 
 def number(value: float) -> str:

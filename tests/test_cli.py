@@ -469,3 +469,22 @@ def test_a_flat_mesh_is_warned_of(tmp_path):
     tilted = tmp_path / "tilted.off"  # flat too, in the plane x + y = z
     tilted.write_text("OFF\n4 4 0\n0 0 0\n1 0 1\n0 1 1\n0.5 0.5 1\n" + TETRAHEDRON)
     assert "the mesh encloses no volume" in run(tilted).stderr
+
+
+def test_the_command_line_starts_without_networkx_or_the_mesh_libraries(tmp_path):
+    """Start-up is most of a small model's time: networkx is loaded for the API's
+    graphs and the drawings only, manifold3d and trimesh for meshes only."""
+    (tmp_path / "m.scad").write_text("cube(1); translate([1, 0, 0]) cube(1);")
+    script = (
+        "import sys\n"
+        "from reeb_scad.cli import main\n"
+        "for outputs in ([], ['--json', 'g.json', '--dot', 'g.dot'], ['--csg', 'm.csg']):\n"
+        "    assert main(['m.scad', *outputs]) == 0\n"
+        "loaded = {'networkx', 'manifold3d', 'trimesh', 'matplotlib'} & set(sys.modules)\n"
+        "assert not loaded, loaded\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    assert json.loads((tmp_path / "g.json").read_text())["nodes"][0]["kind"] == "min"

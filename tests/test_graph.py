@@ -2,6 +2,8 @@
 
 import networkx as nx
 import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import reeb_scad
 
@@ -50,3 +52,39 @@ def test_nodes_are_numbered_by_height_then_point():
         expected = np.lexsort((np.arange(n), *points.T[::-1], heights))
         got = [(d["height"], d["x"], d["y"], d["z"]) for _, d in sorted(graph.nodes(data=True))]
         assert got == [(heights[i], *points[i]) for i in expected]
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    st.integers(1, 12).flatmap(
+        lambda n: st.tuples(
+            st.lists(st.integers(0, 3), min_size=n, max_size=n),
+            st.lists(st.tuples(st.integers(0, n - 1), st.integers(0, n - 1)), max_size=20),
+        )
+    ),
+    st.booleans(),
+)
+def test_the_array_graph_reads_and_writes_as_its_networkx_graph(data, keep_regular):
+    """The command line writes the ArrayGraph without networkx: every output, the
+    counts and the summary must be what the networkx graph gives."""
+    from reeb_scad.graph import ArrayGraph, RawGraph, build_arrays, component_count, loop_count
+    from reeb_scad.readwrite import WRITERS
+    from reeb_scad.text import summary
+
+    levels, pairs = data
+    arcs = [(a, b) if levels[a] < levels[b] else (b, a) for a, b in pairs if levels[a] != levels[b]]
+    points = [(i % 2, i % 3, 0) for i in range(len(levels))]
+    raw = RawGraph([float(h) for h in levels], points, arcs)
+    arrays = build_arrays(raw, axis="z", domain="solid", method="sweep", keep_regular=keep_regular)
+    arrays.graph["warnings"] = [reeb_scad.Diagnostic("a note", file="m.scad")]
+    graph = arrays.to_networkx()
+    assert isinstance(arrays, ArrayGraph) and isinstance(graph, nx.MultiDiGraph)
+    assert list(arrays.nodes(data=True)) == list(graph.nodes(data=True))
+    assert list(arrays.nodes(data="kind")) == list(graph.nodes(data="kind"))
+    assert list(arrays.edges(keys=True, data=True)) == list(graph.edges(keys=True, data=True))
+    assert list(arrays.edges()) == list(graph.edges())
+    assert component_count(arrays) == nx.number_weakly_connected_components(graph)
+    assert loop_count(arrays) == loop_count(graph)
+    assert summary(arrays, "t") == summary(graph, "t")
+    for name in ("dot", "json", "graphml"):
+        assert WRITERS[name].export(arrays, None) == WRITERS[name].export(graph, None), name

@@ -19,7 +19,7 @@ import networkx as nx
 
 from reeb_scad.axes import AXES, axis_index, plane_axes
 from reeb_scad.draw import axes
-from reeb_scad.graph import KINDS
+from reeb_scad.graph import KINDS, as_networkx
 from reeb_scad.readwrite.dot import COLOURS, to_dot
 
 DOT_LIMIT = 3000  # larger graphs are laid out from their points (dot gets slow)
@@ -68,7 +68,7 @@ def draw_reeb_graph(
 
     Parameters
     ----------
-    graph : networkx.MultiDiGraph
+    graph : networkx.MultiDiGraph or ArrayGraph
         A Reeb graph, as :func:`reeb_scad.reeb_graph` returns it.
     ax : matplotlib Axes, optional
         Where to draw; new axes on a new pyplot figure when not given.
@@ -92,6 +92,7 @@ def draw_reeb_graph(
     >>> drawn_counts(ax)
     (2, 1)
     """
+    graph = as_networkx(graph)
     ax = axes(ax)
     x = horizontal_order(graph)
     xs = sorted(set(x.values()))

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from reeb_scad.readwrite.writer import Writer
 from reeb_scad.text import number
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 COLOURS = {
     "min": "#4c9be8",

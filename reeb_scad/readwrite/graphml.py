@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import io
 
-import networkx as nx
-
+from reeb_scad.graph import as_networkx
 from reeb_scad.readwrite.writer import Writer
 
 
-def to_graphml(graph: nx.MultiDiGraph, picture=None) -> bytes:
+def to_graphml(graph, picture=None) -> bytes:
     """The graph as GraphML (UTF-8 XML): attribute lists, such as the warnings,
     become one string each, a line per item."""
-    copy = graph.copy()
+    import networkx as nx
+
+    copy = as_networkx(graph).copy()
     for key, value in list(copy.graph.items()):
         if isinstance(value, (list, tuple)):
             copy.graph[key] = "\n".join(map(str, value))

@@ -3,15 +3,21 @@
 from __future__ import annotations
 
 import json
-
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from reeb_scad.errors import Diagnostic
 from reeb_scad.readwrite.writer import Writer
 
+if TYPE_CHECKING:
+    import networkx as nx
+
 
 def to_json(graph: nx.MultiDiGraph) -> str:
     """``{"directed": true, "multigraph": true, "graph": ..., "nodes": [...], "edges": [...]}``.
+
+    The data is networkx's ``node_link_data(graph, edges="edges")``, gathered
+    here so that an :class:`~reeb_scad.graph.ArrayGraph` is written without
+    networkx.
 
     One line per node, edge and warning, each written by the C encoder: a
     graph of 10^5 nodes is written in about a second, where ``indent``
@@ -40,7 +46,7 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     }
     <BLANKLINE>
     """
-    data = nx.node_link_data(graph, edges="edges")
+    data = node_link_data(graph)
     encode = json.JSONEncoder(separators=(", ", ": ")).encode
     out = ["{\n", ' "directed": ', encode(data["directed"]), ",\n"]
     out += [' "multigraph": ', encode(data["multigraph"]), ",\n", ' "graph": {']
@@ -59,6 +65,24 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     out.append("}\n")
     # Joined once: for 10^6 warnings each copy of the text is 400 MB.
     return "".join(out)
+
+
+def node_link_data(graph) -> dict:
+    """What ``networkx.node_link_data(graph, edges="edges")`` gives, from any graph that
+    answers ``nodes(data=True)`` and ``edges(keys=True, data=True)``."""
+    multigraph = graph.is_multigraph()
+    if multigraph:
+        edges = [{**d, "source": u, "target": v, "key": k}
+                 for u, v, k, d in graph.edges(keys=True, data=True)]  # fmt: skip
+    else:
+        edges = [{**d, "source": u, "target": v} for u, v, d in graph.edges(data=True)]
+    return {
+        "directed": graph.is_directed(),
+        "multigraph": multigraph,
+        "graph": graph.graph,
+        "nodes": [{**d, "id": n} for n, d in graph.nodes(data=True)],
+        "edges": edges,
+    }
 
 
 # Between two items of a list of objects, or of strings, as the encoder writes them.
@@ -100,6 +124,8 @@ def export_json(graph: nx.MultiDiGraph, picture=None) -> bytes:
 
 def from_json(text: str) -> nx.MultiDiGraph:
     """Read back what :func:`to_json` wrote."""
+    import networkx as nx
+
     return nx.node_link_graph(json.loads(text), edges="edges")
 
 

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from reeb_scad.readwrite.writer import Picture, Writer
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 
 def _exporter(fmt: str):
