@@ -284,9 +284,10 @@ def _run(args: argparse.Namespace) -> int:
     if is_mesh_file(args.model):
         from reeb_scad.mesh.files import load_mesh
 
+        read_warnings: list[Diagnostic] = []
         with _stage("reading the mesh"):
-            mesh = load_mesh(args.model)
-        if not _report(_mesh_warnings(mesh, args.model), args.strict):
+            mesh = load_mesh(args.model, read_warnings)
+        if not _report(read_warnings + _mesh_warnings(mesh, args.model), args.strict):
             return 1
         with _stage("computing the Reeb graph of the mesh"):
             result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)

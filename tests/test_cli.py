@@ -488,3 +488,26 @@ def test_the_command_line_starts_without_networkx_or_the_mesh_libraries(tmp_path
     )
     assert done.returncode == 0, done.stderr
     assert json.loads((tmp_path / "g.json").read_text())["nodes"][0]["kind"] == "min"
+
+
+def test_triangles_folded_by_printed_digits_are_dropped_with_a_warning(tmp_path):
+    """OpenSCAD prints 6 significant digits: two corners of a sliver can print alike.
+    Here vertex 4 prints as vertex 0 and splits the edge 0-1 of a tetrahedron; once
+    they are merged, the two slivers repeat a vertex and are dropped, with a warning,
+    and what is left is the tetrahedron."""
+    sliver = tmp_path / "sliver.off"
+    sliver.write_text(
+        "OFF\n5 6 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 0 0\n"
+        "3 0 4 2\n3 4 1 2\n3 0 3 4\n3 4 3 1\n3 0 2 3\n3 1 3 2\n"
+    )
+    done = run(sliver, "--json", "-")
+    assert done.returncode == 0, done.stderr
+    assert done.stderr == (
+        f"{sliver}: warning: 2 triangles with two equal corners (after merging equal "
+        "vertices) were dropped\n"
+    )
+    graph = json.loads(done.stdout)
+    assert [n["kind"] for n in graph["nodes"]] == ["min", "max"]
+    strict = run(sliver, "--strict", "--json", tmp_path / "out.json")
+    assert strict.returncode == 1 and "error: 2 triangles" in strict.stderr
+    assert not (tmp_path / "out.json").exists()

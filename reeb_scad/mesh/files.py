@@ -6,8 +6,9 @@ from pathlib import Path
 
 import numpy as np
 
-from reeb_scad.errors import InputFileError, ReebScadError
+from reeb_scad.errors import Diagnostic, InputFileError, ReebScadError
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
+from reeb_scad.text import plural
 
 #: trimesh merges vertices closer than 1e-8 through int64 (coordinates times 1e8):
 #: beyond this, only vertices that are equal are merged.
@@ -20,8 +21,16 @@ def is_mesh_file(path: str | Path) -> bool:
     return Path(path).suffix.lower() in MESH_SUFFIXES
 
 
-def load_mesh(path: str | Path) -> TriangleMesh:
-    """Read a closed triangle mesh; duplicate vertices are merged."""
+def load_mesh(path: str | Path, warnings: list[Diagnostic] | None = None) -> TriangleMesh:
+    """Read a closed triangle mesh; duplicate vertices are merged.
+
+    Triangles that repeat a vertex once the duplicates are merged are
+    dropped, with a warning appended to ``warnings``: OpenSCAD prints six
+    significant digits, which turns a sliver triangle of its mesh into a
+    triangle with two equal corners.  Dropping such a triangle keeps the
+    surface closed (its two other edges were each other's neighbours across
+    the sliver) and changes no height.
+    """
     import trimesh
 
     name = str(path)
@@ -33,7 +42,7 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         check_off_counts(data, name)
         read = read_off(data)
         if read is not None:
-            return _closed_mesh(*read, name)
+            return _closed_mesh(*read, name, warnings=warnings)
     try:
         loaded = trimesh.load(name, force="mesh", process=False)
     except Exception:  # trimesh raises many kinds on malformed files, none of them ours
@@ -42,10 +51,12 @@ def load_mesh(path: str | Path) -> TriangleMesh:
         ) from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
         raise InputFileError("the file holds no triangles", file=name)
-    return _closed_mesh(loaded.vertices, loaded.faces, name, kind)
+    return _closed_mesh(loaded.vertices, loaded.faces, name, kind, warnings)
 
 
-def _closed_mesh(vertices, faces, name: str, kind: str = "OFF") -> TriangleMesh:
+def _closed_mesh(
+    vertices, faces, name: str, kind: str = "OFF", warnings: list[Diagnostic] | None = None
+) -> TriangleMesh:
     """Vertices and triangles read from a file, merged and validated as a closed mesh."""
     import trimesh
 
@@ -65,6 +76,18 @@ def _closed_mesh(vertices, faces, name: str, kind: str = "OFF") -> TriangleMesh:
     else:  # trimesh would overflow: equal vertices only
         vertices, inverse = np.unique(loaded.vertices, axis=0, return_inverse=True)
         faces = inverse.ravel()[np.asarray(loaded.faces)]
+    faces = np.asarray(faces)
+    a, b, c = faces.T
+    repeated = (a == b) | (b == c) | (a == c)
+    if repeated.any():
+        faces = faces[~repeated]
+        if warnings is not None:
+            count = int(repeated.sum())
+            warnings.append(Diagnostic(
+                f"{plural(count, 'triangle')} with two equal corners (after merging equal "
+                f"vertices) {'was' if count == 1 else 'were'} dropped",
+                file=name,
+            ))  # fmt: skip
     try:
         return validated_mesh(vertices, faces, "the mesh")
     except ReebScadError as exc:

@@ -1,7 +1,7 @@
 """Real files through the mesh route: our graphs equal those of OpenSCAD's own mesh.
 
 The files of the corpus (``tests/corpus``) whose ``openscad -o out.off`` takes
-two seconds at most (``python scripts/mesh_corpus_report.py`` measures all of
+a few seconds at most (``python scripts/mesh_corpus_report.py`` measures all of
 them, ``bench/corpus_meshes.md``): each through the default route of the
 command line, and OpenSCAD's export through our mesh method, the two surface
 graphs and the two solid graphs on z compared (isomorphic, with node heights
@@ -45,6 +45,9 @@ FILES = [
     "adrianschlatter+threadlib/docs/img_prep/nut.scad",
     "adrianschlatter+threadlib/docs/img_prep/nut_sides.scad",
     "adrianschlatter+threadlib/docs/img_prep/tap.scad",
+    # OpenSCAD's mesh of these has slivers its 6 digits fold: read with them dropped
+    "robotfreak+badge-creator/tutorial/examples/uebung6.scad",
+    "robotfreak+badge-creator/tutorial/examples/pokal.scad",
 ]
 
 
