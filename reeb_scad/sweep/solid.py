@@ -300,15 +300,18 @@ class _Sweep:
             find(label[box])
             witness.setdefault(label[box], box)
         for box in starts:
-            touched = []
-            for other in nb[ptr[box] : ptr[box + 1]]:
-                if active[other]:
-                    touched.append(label[other])
-                    witness.setdefault(label[other], other)
-                elif starting[other]:
-                    touched.append(-1 - other)
+            row = nb[ptr[box] : ptr[box + 1]]
+            # Each touched label once, in the order met (neighbours often share one).
+            touched = dict.fromkeys([label[other] for other in row if active[other]])
+            if not witness.keys() >= touched.keys():
+                for other in row:
+                    if active[other]:
+                        witness.setdefault(label[other], other)
+            touched.update((-1 - other, None) for other in row if starting[other])
             absorb(find(-1 - box), touched)
         for first, second, dim in self.weak.at_height.get(k, ()):
+            if active[first] and active[second] and label[first] == label[second]:
+                continue  # one component already (and its label need not be a key)
             a = find(label[first]) if active[first] else find(-1 - first)
             b = find(label[second]) if active[second] else find(-1 - second)
             if a != b:
@@ -588,11 +591,19 @@ def _weak_queries(pairs, dims, boxes, axis: int, events: Events) -> _WeakQueries
         heights = np.asarray(events.heights)
         bottom = np.maximum(boxes[pairs[:, 0], 0, axis], boxes[pairs[:, 1], 0, axis])
         top = np.minimum(boxes[pairs[:, 0], 1, axis], boxes[pairs[:, 1], 1, axis])
-        first = np.searchsorted(heights, bottom).tolist()
-        last = np.searchsorted(heights, top).tolist()
-        for (a, b), dim, f, t in zip(pairs.tolist(), dims.tolist(), first, last):
-            if f == t:
-                at_height.setdefault(f, []).append((a, b, dim))
-            else:
-                slab_start.setdefault(f, []).append((a, b, dim, t))
+        first = np.searchsorted(heights, bottom)
+        last = np.searchsorted(heights, top)
+        # Grouped by first index with one stable sort: a Python loop over the
+        # millions of contacts of a dense model took most of a second.
+        for one, queries in ((True, at_height), (False, slab_start)):
+            chosen = np.nonzero((first == last) == one)[0]
+            chosen = chosen[np.argsort(first[chosen], kind="stable")]
+            columns = [pairs[chosen, 0], pairs[chosen, 1], dims[chosen]]
+            if not one:
+                columns.append(last[chosen])
+            rows = list(zip(*(c.tolist() for c in columns)))
+            keys, starts = np.unique(first[chosen], return_index=True)
+            ends = [*starts[1:].tolist(), len(rows)]
+            for key, start, end in zip(keys.tolist(), starts.tolist(), ends):
+                queries[key] = rows[start:end]
     return _WeakQueries(at_height, slab_start)
