@@ -219,6 +219,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ReebScadError as exc:
         if exc.pos is None and exc.file is None:  # about the whole model: name it
             exc.file = "<stdin>" if args.model == "-" else args.model
+        for warning in exc.warnings[:MAX_WARNINGS]:
+            print(warning, file=sys.stderr)
         print(exc, file=sys.stderr)
         return 1
     except BrokenPipeError:  # the reader went away (| head): stop quietly, as Unix tools do

@@ -68,13 +68,19 @@ class Diagnostic:
 
 
 class ReebScadError(Exception):
-    """Bad input or output: formatted as ``file:line:col: error: message``."""
+    """Bad input or output: formatted as ``file:line:col: error: message``.
+
+    ``warnings`` are the diagnostics of the work the error stopped, which
+    explain it (a file that could not be opened, before "the model is
+    empty"); the command line prints them first.
+    """
 
     def __init__(self, message: str, pos: SourcePos | None = None, file: str | None = None):
         super().__init__(message)
         self.message = message
         self.pos = pos
         self.file = file if file is not None else (pos.file if pos else None)
+        self.warnings: tuple[Diagnostic, ...] = ()
 
     def __str__(self) -> str:
         return _format(self.pos, self.file, "error", self.message)

@@ -22,7 +22,7 @@ from reeb_scad.readwrite import write_outputs
     [
         ("cube(1", ScadSyntaxError),
         ("cube(1);;)", ScadSyntaxError),
-        ('linear_extrude(1) import("map.dxf");', UnsupportedError),
+        ('linear_extrude(1) import("map.svg");', UnsupportedError),
         ("assert(false);", ScadRuntimeError),
         ("cube(1e999);", BadValueError),
         ("cube(0);", BadValueError),

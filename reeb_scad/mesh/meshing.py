@@ -19,6 +19,7 @@ import numpy as np
 from reeb_scad.csg.tree import IDENTITY, UNIONS, Node
 from reeb_scad.errors import BadValueError, Diagnostic, UnsupportedError
 from reeb_scad.mesh import extrusion
+from reeb_scad.mesh.dxf import dxf_shape
 from reeb_scad.mesh.planar import PLANAR, cross_section, fixed_point
 from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES, file_of
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
@@ -81,11 +82,13 @@ def mesh_tree(tree: Node, file: str | None = None) -> Meshed:
         )
     solid = mesher.solid(tree, IDENTITY)
     if solid is None or solid.is_empty():
-        raise BadValueError(
+        empty = BadValueError(
             'the model is empty: it has no 3D geometry (OpenSCAD: "Current top level object '
             'is empty")',
             file=file,
         )
+        empty.warnings = tuple(mesher.warnings)  # what was skipped may be why
+        raise empty
     meshed = _meshed(solid, "the CSG tree's mesh", snap=True)
     return dataclasses.replace(meshed, warnings=tuple(mesher.warnings))
 
@@ -279,14 +282,13 @@ class _Mesher:
             local = PRIMITIVES[name](self, node)
             return None if local is None else local.transform(_affine(matrix))
         if name in ("linear_extrude", "rotate_extrude"):
-            if node.param("file") is not None:
+            if node.param("file") is not None:  # a DXF drawing, not the children
                 if not file_of(node).is_file():  # OpenSCAD: nothing, and a warning
                     self._warn(f"Can't open DXF file '{node.param('file')}'.", node.pos)
                     return None
-                raise UnsupportedError(
-                    f"{name}(file=...) reads a DXF file, which reeb-scad does not", node.pos
-                )
-            shape = self.united(node, 2)
+                shape = dxf_shape(node, self._warn)
+            else:
+                shape = self.united(node, 2)
             if shape is None or shape.is_empty():
                 return None
             extrude = extrusion.linear if name == "linear_extrude" else extrusion.rotational

@@ -55,6 +55,8 @@ def cross_section(mesher, node: Node):
         return fixed_point(text_outline(node))
     if name == "import":  # the 2D files: DXF and SVG
         suffix = str(node.param("file")).rsplit(".", 1)[-1].lower()
+        if suffix == "dxf":
+            return _dxf(mesher, node)
         raise UnsupportedError(f"import() of .{suffix} files is not supported", node.pos)
     if name == "projection":
         solid = mesher.united(node, 3)
@@ -115,6 +117,17 @@ def fixed_point(shape):
         np.trunc(np.asarray(p) * _CLIPPER_SCALE) / _CLIPPER_SCALE for p in shape.to_polygons()
     ]
     return CrossSection(polygons)
+
+
+def _dxf(mesher, node: Node):
+    """A DXF drawing (:mod:`reeb_scad.mesh.dxf`); a missing file warns, as OpenSCAD does."""
+    from reeb_scad.mesh.dxf import dxf_shape
+    from reeb_scad.mesh.shapes import file_of
+
+    if not file_of(node).is_file():
+        mesher._warn(f"Can't open DXF file '{node.param('file')}'.", node.pos)
+        return None
+    return dxf_shape(node, mesher._warn)
 
 
 def _polygon(node: Node):

@@ -518,13 +518,28 @@ def offset(interpreter, call, scope):
 def linear_extrude(interpreter, call, scope):
     names = ("height", "center", "convexity", "twist", "slices", "scale", "file", "layer", "origin")
     bound, inner = bind(interpreter, call, scope, names)
-    children = _children(interpreter, call, inner)
+    children, drawing = _children(interpreter, call, inner), []
+    if "file" in bound:  # then a DXF drawing, read with the first scale factor
+        interpreter.warn(
+            "DEPRECATED: Support for reading files in linear_extrude will be removed in future "
+            "releases. Use a child import() instead.",
+            call.pos,
+        )
+        file = v.text(bound["file"])
+        children = []
+        drawing = [
+            ("file", file),
+            ("layer", bound.get("layer", "")),
+            ("origin", bound.get("origin", (0, 0))),
+            ("timestamp", _timestamp(call, file)),
+        ]
     factor = bound.get("scale", 1)
     if v.is_number(factor):
         factor = (factor, factor)
     elif not (type(factor) is tuple and len(factor) == 2):
         factor = (1, 1)
     params = [
+        *drawing,
         ("height", _number(bound.get("height"), 100)),
         ("center", _bool(bound.get("center"))),
         ("convexity", _convexity(bound.get("convexity"), 1)),

@@ -31,8 +31,11 @@ FILES = [
     "openscad+examples/Old/example002.scad",
     "openscad+examples/Old/example003.scad",
     "openscad+examples/Old/example004.scad",
+    "openscad+examples/Old/example007.scad",  # DXF drawings: layers, in both extrusions
+    "openscad+examples/Old/example008.scad",
     "openscad+examples/Old/example011.scad",
     "openscad+examples/Old/example012.scad",
+    "openscad+examples/Old/example013.scad",  # a DXF drawing of blocks (INSERT)
     "openscad+examples/Old/example014.scad",
     "openscad+examples/Old/example016.scad",
     "openscad+examples/Parametric/sign.scad",
