@@ -8,6 +8,7 @@ import stat
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 from conftest import run_cli as run
 
@@ -511,3 +512,25 @@ def test_triangles_folded_by_printed_digits_are_dropped_with_a_warning(tmp_path)
     strict = run(sliver, "--strict", "--json", tmp_path / "out.json")
     assert strict.returncode == 1 and "error: 2 triangles" in strict.stderr
     assert not (tmp_path / "out.json").exists()
+
+
+def test_solids_touching_along_an_edge_in_a_mesh_file_are_told_apart(tmp_path):
+    """Two cubes that share an edge, written with shared vertices (as OpenSCAD's OFF
+    of ``cube(1); translate([1, 1, 0]) cube(1);`` is): four triangles meet at that
+    edge; paired across each solid, the cubes are two parts, as the sweep says."""
+    import trimesh
+
+    corners = ([0, 0, 0], [1, 1, 0])
+    boxes = [trimesh.creation.box(bounds=[lo, [c + 1 for c in lo]]) for lo in corners]
+    both = trimesh.util.concatenate(boxes)
+    both.merge_vertices()
+    assert (np.unique(np.sort(both.edges, axis=1), axis=0, return_counts=True)[1] == 4).any()
+    lines = ["OFF", f"{len(both.vertices)} {len(both.faces)} 0"]
+    lines += [" ".join(map(repr, map(float, p))) for p in both.vertices]
+    lines += ["3 " + " ".join(map(str, f)) for f in both.faces]
+    mesh = tmp_path / "touching.off"
+    mesh.write_text("\n".join(lines) + "\n")
+    for domain in ("solid", "surface"):
+        done = run(mesh, "--domain", domain)
+        assert done.returncode == 0, done.stderr
+        assert done.stdout.splitlines()[-1].endswith("0 loops, 2 components"), done.stdout

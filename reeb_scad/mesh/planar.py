@@ -229,23 +229,37 @@ def _round_half_away(x):
 
 
 def _minkowski(node: Node, parts):
-    """The Minkowski sum of convex 2D shapes: the hull of the sums of their vertices."""
-    from manifold3d import CrossSection
+    """The Minkowski sum of 2D shapes, exactly: each shape cut into convex pieces (itself
+    when convex, else its triangles), and the union of the hulls of the sums of the
+    vertices of every two pieces (a sum distributes over unions)."""
+    from manifold3d import CrossSection, OpType
 
     parts = [p for p in parts if not p.is_empty()]  # OpenSCAD skips empty ones
     if not parts:
         return None
     total = parts[0]
     for other in parts[1:]:
-        if not (_is_convex(total) and _is_convex(other)):
-            raise UnsupportedError(
-                f"{node.call or 'minkowski'}() of 2D shapes that are not convex is not supported",
-                node.pos,
-            )
-        a = np.concatenate(total.to_polygons())
-        b = np.concatenate(other.to_polygons())
-        total = CrossSection.hull_points((a[:, None, :] + b[None, :, :]).reshape(-1, 2))
+        sums = [
+            CrossSection.hull_points((a[:, None, :] + b[None, :, :]).reshape(-1, 2))
+            for a in _convex_pieces(total)
+            for b in _convex_pieces(other)
+        ]
+        if len(sums) == 1:
+            total = sums[0]
+        else:  # without the points left on straight sides where pieces met, as Clipper's
+            total = CrossSection.batch_boolean(sums, OpType.Add).simplify(1e-9)
     return total
+
+
+def _convex_pieces(shape) -> list[np.ndarray]:
+    """The vertices of convex pieces that make up ``shape``: itself, or its triangles."""
+    from manifold3d import triangulate
+
+    polygons = [np.asarray(p, float) for p in shape.to_polygons()]
+    points = np.concatenate(polygons)
+    if _is_convex(shape):
+        return [points]
+    return [points[t] for t in np.asarray(triangulate(polygons)).reshape(-1, 3)]
 
 
 def _is_convex(shape) -> bool:

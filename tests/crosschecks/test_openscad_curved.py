@@ -130,6 +130,16 @@ PROGRAMS = {
         "linear_extrude(1) minkowski() { square(1/3); square(1/7); }",
         PLANAR,
     ),
+    "minkowski of an L and a circle": (
+        "linear_extrude(1) minkowski() {"
+        " polygon([[0, 0], [4, 0], [4, 1], [1, 1], [1, 4], [0, 4]]); circle(0.5, $fn=8); }",
+        PLANAR,
+    ),
+    "minkowski of a frame and a dart": (  # neither is convex
+        "linear_extrude(1) minkowski() { difference() { square(6); translate([2, 2]) square(2); }"
+        " polygon([[0, 0], [1, 0], [0.2, 0.3], [0, 1]]); }",
+        PLANAR,
+    ),
     "no fixed point in a hull": (
         "linear_extrude(1) hull() { square(1/3); translate([1/3, 0]) square(1/7); }",
         SAME,
