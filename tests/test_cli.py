@@ -425,6 +425,8 @@ TETRAHEDRON = "3 0 1 2\n3 0 3 1\n3 1 3 2\n3 0 2 3\n"
          "error: cannot read the mesh: the file is not a valid OFF file"),
         ("junk.stl", b"\xff" * 80 + (5).to_bytes(4, "little") + b"\x01" * 30,
          "error: the file holds no triangles"),
+        ("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n",
+         "error: the mesh's vertices are not points in 3D (x, y, z)"),  # found by the fuzz
     ],
 )  # fmt: skip
 def test_bad_mesh_files_say_so_in_our_words(tmp_path, name, data, message):

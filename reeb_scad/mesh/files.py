@@ -62,6 +62,9 @@ def _closed_mesh(
 
     if not len(faces):
         raise InputFileError("the file holds no triangles", file=name)
+    shape = np.shape(vertices)
+    if len(shape) != 2 or shape[1] != 3:
+        raise InputFileError("the mesh's vertices are not points in 3D (x, y, z)", file=name)
     loaded = trimesh.Trimesh(vertices, faces, process=False)
     if not np.isfinite(loaded.vertices).all():
         raise InputFileError("the mesh has vertices that are not finite numbers", file=name)
