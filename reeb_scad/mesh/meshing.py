@@ -25,6 +25,9 @@ from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES, file_of
 from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
 from reeb_scad.values import add, divide, multiply, to_float
 
+#: Primitives whose solid depends on their parameters alone: made once for each set.
+_SHARED = frozenset({"sphere", "cylinder"})
+
 #: Nodes that make 3D geometry from nothing or from 2D children.
 SOLIDS = frozenset(
     {"cube", "sphere", "cylinder", "polyhedron", "surface", "linear_extrude", "rotate_extrude"}
@@ -202,6 +205,17 @@ class _Mesher:
         self.file = file
         self.warnings: list[Diagnostic] = []
         self._dimensions: dict[int, int | None] = {}
+        self._shared: dict[tuple, object] = {}
+
+    def _primitive(self, node: Node):
+        """A primitive's solid in its own frame; spheres and cylinders made once for each
+        set of parameters (a plate of 10^4 equal holes meshes one cylinder)."""
+        if node.name not in _SHARED:
+            return PRIMITIVES[node.name](self, node)
+        key = (node.name, node.params)
+        if key not in self._shared:
+            self._shared[key] = PRIMITIVES[node.name](self, node)
+        return self._shared[key]
 
     def dimension(self, node: Node) -> int | None:
         """2 or 3 for the geometry the node makes, ``None`` for none at all."""
@@ -279,7 +293,7 @@ class _Mesher:
         if name == "resize":
             return self._resized(node, matrix)
         if name in PRIMITIVES:
-            local = PRIMITIVES[name](self, node)
+            local = self._primitive(node)
             return None if local is None else local.transform(_affine(matrix))
         if name in ("linear_extrude", "rotate_extrude"):
             if node.param("file") is not None:  # a DXF drawing, not the children
@@ -414,6 +428,8 @@ def _row(matrix, i: int, point) -> float:
 
 
 def _product(a, b) -> tuple:
+    if a is IDENTITY or a == IDENTITY:  # the common case above the first transform
+        return b
     return tuple(
         tuple(_sum(multiply(a[i][k], b[k][j]) for k in range(4)) for j in range(4))
         for i in range(4)
