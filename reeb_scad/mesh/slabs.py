@@ -41,11 +41,9 @@ from reeb_scad.mesh.surface import TriangleMesh
 
 def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
     """The surface and the solid Reeb graph of height ``axis`` on a closed mesh."""
-    cut = _Cut(mesh, axis)
-    loops = cut.loops()
+    cut, loops, regions = _sections(mesh, axis)
     below, above = cut.pieces_of(loops)
     surface = cut.graph(np.arange(cut.component_count), below, above)
-    regions = cut.regions(loops)
     # Pieces that bound one region, below or above it, are one node of the solid.
     lead = np.full(regions.max(initial=-1) + 1, -1, np.int64)
     lead[regions[::-1]] = np.arange(loops.count)[::-1]  # each region's first loop
@@ -65,9 +63,7 @@ def find_hole(mesh: TriangleMesh, axis: int):
     """A cross-section of the solid with a hole: ``(below, above, point)``, the critical
     heights around it and a point of the hole's rim (in the plane's two axes), or
     ``None`` when every cross-section is a set of disks (then both graphs agree)."""
-    cut = _Cut(mesh, axis)
-    loops = cut.loops()
-    regions = cut.regions(loops)
+    cut, loops, regions = _sections(mesh, axis)
     holes = np.nonzero(regions != np.arange(loops.count))[0]
     if not len(holes):
         return None
@@ -76,6 +72,17 @@ def find_hole(mesh: TriangleMesh, axis: int):
     j = int(plane[first])
     above = cut.levels[j + 1] if j + 1 < len(cut.levels) else cut.levels[j]
     return float(cut.levels[j]), float(above), tuple(float(c) for c in ends[first, 0])
+
+
+def _sections(mesh: TriangleMesh, axis: int):
+    """The mesh's cut along ``axis``, its loops and their regions, made once per mesh
+    (``--compare`` asks for the solid graph, then for a hole to explain it)."""
+    key = ("slab sections", axis)
+    if key not in mesh.derived:
+        cut = _Cut(mesh, axis)
+        loops = cut.loops()
+        mesh.derived[key] = (cut, loops, cut.regions(loops))
+    return mesh.derived[key]
 
 
 class _Loops:

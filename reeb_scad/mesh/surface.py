@@ -11,7 +11,7 @@ parts.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -25,6 +25,8 @@ from reeb_scad.text import plural
 class TriangleMesh:
     vertices: np.ndarray  # (nv, 3) float64
     triangles: np.ndarray  # (nt, 3) int64
+    #: What methods derive from the mesh and keep for the next one (the slabs' cuts).
+    derived: dict = field(default_factory=dict, compare=False, repr=False)
 
     @cached_property
     def edges(self) -> EdgeTable:
