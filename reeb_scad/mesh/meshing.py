@@ -403,14 +403,30 @@ def _box(node: Node, matrix):
 
 
 def _minkowski(parts):
-    """The Minkowski sum of the parts that are not empty, as OpenSCAD skips those."""
+    """The Minkowski sum of the parts that are not empty, as OpenSCAD skips those.
+
+    Two convex parts sum to the hull of the sums of their vertices, as
+    OpenSCAD computes it; manifold3d's own sum, for the rest, adds up pairs of
+    faces, which took minutes on a frustum and a ball of 48 segments.
+    """
+    from manifold3d import Manifold
+
     parts = [p for p in parts if not p.is_empty()]
     if not parts:
         return None
     total = parts[0]
     for other in parts[1:]:
-        total = total.minkowski_sum(other)
+        if _is_convex(total) and _is_convex(other):
+            a, b = (np.asarray(p.to_mesh().vert_properties)[:, :3] for p in (total, other))
+            total = Manifold.hull_points((a[:, None, :] + b[None, :, :]).reshape(-1, 3))
+        else:
+            total = total.minkowski_sum(other)
     return total
+
+
+def _is_convex(solid) -> bool:
+    hull = solid.hull().volume()
+    return abs(hull - solid.volume()) <= 1e-9 * max(hull, 1.0)
 
 
 def _affine(matrix) -> np.ndarray:

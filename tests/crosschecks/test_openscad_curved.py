@@ -130,6 +130,10 @@ PROGRAMS = {
         "linear_extrude(1) minkowski() { square(1/3); square(1/7); }",
         PLANAR,
     ),
+    "minkowski of a frustum and a ball": (  # convex both: the hull of the sums
+        "minkowski() { linear_extrude(2, scale=0.4) circle(3, $fn=20); sphere(1, $fn=12); }",
+        SAME,
+    ),
     "minkowski of an L and a circle": (
         "linear_extrude(1) minkowski() {"
         " polygon([[0, 0], [4, 0], [4, 1], [1, 1], [1, 4], [0, 4]]); circle(0.5, $fn=8); }",
