@@ -22,7 +22,7 @@ from reeb_scad.readwrite import write_outputs
     [
         ("cube(1", ScadSyntaxError),
         ("cube(1);;)", ScadSyntaxError),
-        ('linear_extrude(1) import("map.svg");', UnsupportedError),
+        ("sphere(1);", UnsupportedError),  # under method="sweep", which takes boxes only
         ("assert(false);", ScadRuntimeError),
         ("cube(1e999);", BadValueError),
         ("cube(0);", BadValueError),
@@ -30,7 +30,7 @@ from reeb_scad.readwrite import write_outputs
 )
 def test_each_kind_of_bad_program(source, kind):
     with pytest.raises(kind) as caught:
-        reeb_scad.reeb_graph(reeb_scad.parse(source, "m.scad"))
+        reeb_scad.reeb_graph(reeb_scad.parse(source, "m.scad"), method="sweep")
     assert isinstance(caught.value, ReebScadError)
     assert str(caught.value).startswith("m.scad:")
 

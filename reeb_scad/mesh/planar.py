@@ -57,6 +57,10 @@ def cross_section(mesher, node: Node):
         suffix = str(node.param("file")).rsplit(".", 1)[-1].lower()
         if suffix == "dxf":
             return _dxf(mesher, node)
+        if suffix == "svg":
+            from reeb_scad.mesh.svg import svg_shape
+
+            return svg_shape(node, mesher._warn)
         raise UnsupportedError(f"import() of .{suffix} files is not supported", node.pos)
     if name == "projection":
         solid = mesher.united(node, 3)
@@ -113,10 +117,28 @@ def fixed_point(shape):
 
     if shape is None or shape.is_empty():
         return shape
-    polygons = [
-        np.trunc(np.asarray(p) * _CLIPPER_SCALE) / _CLIPPER_SCALE for p in shape.to_polygons()
-    ]
+    polygons = []
+    for p in shape.to_polygons():
+        cleaned = clean_polygon(np.trunc(np.asarray(p) * _CLIPPER_SCALE))
+        if len(cleaned) >= 3:
+            polygons.append(cleaned / _CLIPPER_SCALE)
     return CrossSection(polygons)
+
+
+def clean_polygon(points: np.ndarray) -> np.ndarray:
+    """Clipper 6's ``CleanPolygon`` (pyclipper's, the same Clipper 6.4.2), which OpenSCAD
+    runs on every Clipper result: the points, in fixed-point units, without those within
+    1.415 units of the point before them or of the line through their neighbours.
+
+    >>> clean_polygon(np.array([[0, 0], [5, 0], [10, 0], [10, 10], [0, 10.0]])).tolist()
+    [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]]
+    """
+    import pyclipper
+
+    if len(points) < 3:
+        return points[:0]
+    cleaned = pyclipper.CleanPolygon(points.astype(np.int64).tolist())
+    return np.array(cleaned, float).reshape(-1, 2)
 
 
 def _dxf(mesher, node: Node):

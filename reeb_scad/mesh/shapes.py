@@ -209,7 +209,8 @@ def import_(mesher, node: Node):
 
     path = file_of(node)
     if path.suffix.lower() in IMPORTS_2D:
-        raise UnsupportedError(f"import() of {path.suffix} files is not supported", node.pos)
+        # Dimension inference sends these to the 2D route; a solid of one is a slip.
+        raise UnsupportedError(f"import() of a {path.suffix} file is 2D, not a solid", node.pos)
     if not path.is_file():
         mesher._warn(f"Can't open import file '{path}', import() at line skipped", node.pos)
         return None

@@ -114,6 +114,48 @@ def cos_degrees(x):
     return -y if oppose else y
 
 
+#: OpenSCAD's exact tangents of 30 and 60 degrees (its ``M_SQRT1_3`` and ``M_SQRT3``).
+_SQRT1_3 = 0.57735026918962573106
+_SQRT3 = 1.73205080756887719318
+
+
+def tan_degrees(x: float) -> float:
+    """tan of ``x`` degrees as OpenSCAD's ``tan_degrees`` computes it on doubles: exact
+    at multiples of 30 and 45, infinite at odd multiples of 90."""
+    if not math.isfinite(x):
+        return math.nan
+    cycles = math.floor(x / 180.0)
+    if not 0.0 <= x < 180.0:
+        x -= 180.0 * cycles
+    oppose = x > 90.0
+    if oppose:
+        x = 180.0 - x
+    if x == 0.0:
+        y = 0.0 if cycles % 2 == 0 else -0.0
+    elif x == 30.0:
+        y = _SQRT1_3
+    elif x == 45.0:
+        y = 1.0
+    elif x == 60.0:
+        y = _SQRT3
+    elif x == 90.0:
+        y = math.inf if cycles % 2 == 0 else -math.inf
+    else:
+        y = math.tan(math.radians(x))
+    return -y if oppose else y
+
+
+def atan2_degrees(y: float, x: float) -> float:
+    """atan2 in degrees as OpenSCAD's ``atan2_degrees``: a whole degree when within 3e-14."""
+    degrees = math.degrees(math.atan2(y, x))
+    whole = _round_half_away(degrees)
+    return whole if abs(degrees - whole) < 3.0e-14 else degrees
+
+
+def _round_half_away(x: float) -> float:
+    return math.copysign(math.floor(abs(x) + 0.5), x) if math.isfinite(x) else x
+
+
 def _tan(x):
     if type(x) is not float:
         turn = x % 180

@@ -51,6 +51,7 @@ FILES = [
     # OpenSCAD's mesh of these has slivers its 6 digits fold: read with them dropped
     "robotfreak+badge-creator/tutorial/examples/uebung6.scad",
     "robotfreak+badge-creator/tutorial/examples/pokal.scad",
+    "robotfreak+badge-creator/badge-creator.scad",  # an SVG logo (OpenSCAD: 11 s)
 ]
 
 

@@ -55,7 +55,7 @@ def test_a_picture_of_a_curved_model(tmp_path):
             "polyhedron([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 1, 2], [0, 3, 1]]);",
             ":1:1: error: polyhedron() is not a closed surface",
         ),
-        ('linear_extrude(1) import("a.svg");', ":1:19: error: import() of .svg files"),
+        ('linear_extrude(1) import("a.svg");', ":1:19: warning: Can't open SVG file 'a.svg'."),
         ('linear_extrude(1) import("a.dxf");', ":1:19: warning: Can't open DXF file 'a.dxf'."),
     ],
 )
