@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from reeb_scad.errors import Diagnostic, InputFileError, ReebScadError
-from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
+from reeb_scad.mesh.surface import TriangleMesh, separate_touching_sheets, validated_mesh
 from reeb_scad.text import plural
 
 #: trimesh merges vertices closer than 1e-8 through int64 (coordinates times 1e8):
@@ -91,92 +91,11 @@ def _closed_mesh(
                 f"vertices) {'was' if count == 1 else 'were'} dropped",
                 file=name,
             ))  # fmt: skip
-    vertices, faces = _separate_touching_sheets(np.asarray(vertices, float), faces)
+    vertices, faces = separate_touching_sheets(np.asarray(vertices, float), faces)
     try:
         return validated_mesh(vertices, faces, "the mesh")
     except ReebScadError as exc:
         raise type(exc)(exc.message, file=name) from None
-
-
-def _separate_touching_sheets(vertices: np.ndarray, faces: np.ndarray):
-    """Vertices and faces with the sheets that meet along an edge of more than two
-    triangles apart.
-
-    OpenSCAD's 6 digits can merge two vertices that bound a sliver of solid,
-    and two solids touching along an edge meet so: their faces at the edge
-    then number four (or six, ...).  Around such an edge the faces are taken
-    in angular order and each is paired with its neighbour across the solid
-    it bounds (the side its normal does not face), as manifold3d separates
-    parts that touch.  Every vertex is then given one copy per fan of
-    triangles joined across paired edges, so the sheets no longer share the
-    edge.  Vertices and faces come back as given when no edge is crowded or
-    the faces around one do not alternate solid and empty (the validation
-    then says where).
-    """
-    from reeb_scad.connectivity import label_components
-
-    n = len(vertices)
-    a = faces.ravel()
-    b = faces[:, [1, 2, 0]].ravel()
-    keys = np.minimum(a, b) * n + np.maximum(a, b)
-    order = np.argsort(keys, kind="stable")
-    unique, first, counts = np.unique(keys[order], return_index=True, return_counts=True)
-    if (counts <= 2).all() or (counts % 2).any():
-        return vertices, faces
-    pairs = [order[first[counts == 2]], order[first[counts == 2] + 1]]
-    extra = []
-    for edge in np.flatnonzero(counts > 2).tolist():
-        halves = order[first[edge] : first[edge] + counts[edge]].tolist()
-        ring = _paired_round_edge(vertices, faces, halves)
-        if ring is None:
-            return vertices, faces
-        extra += ring
-    if extra:
-        extra = np.array(extra, np.int64).reshape(-1, 2)
-        pairs = [np.concatenate([pairs[0], extra[:, 0]]), np.concatenate([pairs[1], extra[:, 1]])]
-    h1, h2 = pairs  # half-edges k of triangle t as 3 t + k: corner k to corner k + 1
-    nxt = lambda h: h - h % 3 + (h % 3 + 1) % 3  # noqa: E731 - the half-edge's end corner
-    joins = np.concatenate([np.stack([h1, nxt(h2)], 1), np.stack([nxt(h1), h2], 1)])
-    fan = label_components(3 * len(faces), joins)
-    fans, new_id = np.unique(np.stack([a, fan], 1), axis=0, return_inverse=True)
-    return vertices[fans[:, 0]], new_id.reshape(-1, 3).astype(np.int64)
-
-
-def _paired_round_edge(vertices, faces, halves: list[int]) -> list[tuple[int, int]] | None:
-    """The half-edges of one crowded edge, paired across the solid (see above)."""
-    t0, k0 = divmod(halves[0], 3)
-    u, v = faces[t0][k0], faces[t0][(k0 + 1) % 3]
-    axis = vertices[v] - vertices[u]
-    axis = axis / np.linalg.norm(axis)
-    ring = []
-    for half in halves:
-        t, k = divmod(half, 3)
-        r = vertices[faces[t][(k + 2) % 3]] - vertices[u]  # toward the corner off the edge
-        r = r - axis * (r @ axis)
-        p, q, w = vertices[faces[t]]
-        ring.append((half, r, np.cross(q - p, w - p)))
-    x = ring[0][1] / (np.linalg.norm(ring[0][1]) or 1.0)
-    y = np.cross(axis, x)
-    angle = np.array([np.arctan2(r @ y, r @ x) % (2 * np.pi) for _, r, _ in ring])
-    # A face whose normal turns toward smaller angles has its solid toward larger
-    # ones: it pairs with the next face round, whose normal must turn the other way.
-    after = np.array([normal @ np.cross(axis, r) < 0 for _, r, normal in ring])
-    # Faces on top of each other (a gap closed by the rounding) are one angle: the
-    # one that ends a solid comes first, so that the gap between them is empty.
-    by_angle = np.argsort(angle, kind="stable")
-    group = np.concatenate([[0], np.cumsum(np.diff(angle[by_angle]) > 1e-9)])
-    tier = np.empty(len(ring), np.int64)
-    tier[by_angle] = group
-    if tier[by_angle[-1]] > 0 and angle[by_angle[-1]] > 2 * np.pi - 1e-9:
-        tier[tier == tier[by_angle[-1]]] = 0  # the last angle is the first, round
-    ring_order = np.lexsort((after, tier))
-    ring = [ring[i] for i in ring_order]
-    solid_after = after[ring_order].tolist()
-    if not solid_after[0]:
-        ring, solid_after = ring[1:] + ring[:1], solid_after[1:] + solid_after[:1]
-    if solid_after != [True, False] * (len(ring) // 2):
-        return None
-    return [(ring[i][0], ring[i + 1][0]) for i in range(0, len(ring), 2)]
 
 
 def read_off(data: bytes) -> tuple[np.ndarray, np.ndarray] | None:

@@ -22,7 +22,7 @@ from reeb_scad.mesh import extrusion
 from reeb_scad.mesh.dxf import dxf_shape
 from reeb_scad.mesh.planar import PLANAR, cross_section, fixed_point
 from reeb_scad.mesh.shapes import IMPORTS_2D, PRIMITIVES, file_of
-from reeb_scad.mesh.surface import TriangleMesh, validated_mesh
+from reeb_scad.mesh.surface import TriangleMesh, validated_mesh, welded
 from reeb_scad.values import add, divide, multiply, to_float
 
 #: Primitives whose solid depends on their parameters alone: made once for each set.
@@ -114,6 +114,7 @@ def _meshed(solid, where: str, snap: bool = False) -> Meshed:
     triangles = np.asarray(raw.tri_verts, dtype=np.int64).reshape(-1, 3)
     if snap:
         vertices = snapped(vertices)
+    vertices, triangles = welded(vertices, triangles)
     mesh = validated_mesh(vertices, triangles, where)
     return Meshed(mesh, float(solid.volume()), int(mesh.components().max()) + 1)
 

@@ -6,7 +6,8 @@ triangles; a mesh whose edges do not each border exactly two triangles is not
 a closed 2-manifold and is rejected with the place where it fails.  A vertex
 where several fans of triangles meet only at a point (two cubes touching at a
 corner) is split into one vertex per fan, the way manifold3d separates such
-parts.
+parts; sheets that share an edge of more than two triangles (two solids
+touching along it) are paired across the solid and set apart.
 """
 
 from __future__ import annotations
@@ -125,6 +126,207 @@ def _split_pinched_vertices(vertices, triangles, edges: EdgeTable):
     if len(fans) == len(vertices) and (fans[:, 0] == np.arange(len(vertices))).all():
         return vertices, triangles  # one fan per vertex, every vertex used
     return vertices[fans[:, 0]], new_id.reshape(-1, 3).astype(np.int64)
+
+
+def welded(vertices: np.ndarray, triangles: np.ndarray):
+    """Vertices at one place made one vertex, and the sheets that then share an edge
+    set apart (:func:`separate_touching_sheets`).
+
+    manifold3d keeps a solid a 2-manifold where two parts of it touch along an
+    edge by giving the edge two copies, and it may join each copy's two
+    triangles across the parts, so that the parts are one surface there,
+    although they only touch (the rule is connection through area).  Welded,
+    then separated across the solid, each part bounds its own side again.
+    Ids follow the first vertex at each place; a mesh with no two vertices at
+    one place comes back as it is.
+    """
+    unique, first, inverse = np.unique(vertices, axis=0, return_index=True, return_inverse=True)
+    changed = len(unique) < len(vertices)
+    if changed:
+        rank = np.empty(len(first), np.int64)
+        rank[np.argsort(first, kind="stable")] = np.arange(len(first))
+        vertices = vertices[np.sort(first)]
+        triangles = rank[inverse.ravel()][triangles]
+        a, b, c = triangles.T
+        triangles = triangles[(a != b) & (b != c) & (a != c)]  # slivers folded flat
+    while True:  # an edge may be cut by the vertices of several others
+        split = _split_at_vertices_on_edges(vertices, triangles)
+        if split is None:
+            break
+        triangles, changed = split, True
+    if not changed:
+        return vertices, triangles
+    vertices, triangles = separate_touching_sheets(vertices, triangles)
+    crowded = _crowded_edges(triangles, len(vertices))
+    if len(crowded):  # the sheets share both ends of the edge: give it a middle to part at
+        vertices, triangles = _with_midpoints(vertices, triangles, crowded)
+        vertices, triangles = separate_touching_sheets(vertices, triangles)
+    return vertices, triangles
+
+
+def _crowded_edges(triangles: np.ndarray, n: int) -> np.ndarray:
+    """The edges (pairs of vertex ids, smaller first) of more than two triangles."""
+    ends = np.sort(np.stack([triangles.ravel(), triangles[:, [1, 2, 0]].ravel()], 1), axis=1)
+    edges, counts = np.unique(ends, axis=0, return_counts=True)
+    return edges[counts > 2]
+
+
+def _with_midpoints(vertices: np.ndarray, triangles: np.ndarray, edges: np.ndarray):
+    """Each of the edges cut at its middle, a new vertex, in every triangle that has it.
+
+    Sheets that touch along an edge but are joined round both of its ends cannot
+    be parted at a vertex; at the new middle vertex they can.
+    """
+    middle = {(int(u), int(v)): len(vertices) + i for i, (u, v) in enumerate(edges.tolist())}
+    vertices = np.concatenate([vertices, (vertices[edges[:, 0]] + vertices[edges[:, 1]]) / 2])
+    out = []
+    pending = triangles.tolist()
+    while pending:
+        tri = pending.pop()
+        for k in range(3):
+            u, v, w = tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]
+            m = middle.get((min(u, v), max(u, v)))
+            if m is not None:
+                pending += [[u, m, w], [m, v, w]]
+                break
+        else:
+            out.append(tri)
+    return vertices, np.array(out[::-1], np.int64)
+
+
+def _split_at_vertices_on_edges(vertices: np.ndarray, triangles: np.ndarray):
+    """The triangles with each axis-parallel edge that passes through other vertices cut
+    there (each triangle at one such edge, fanned from its opposite corner); ``None``
+    when no edge passes through a vertex.
+
+    manifold3d may join two parts that touch along a line with one long edge on one
+    side and two short ones on the other: a T where the line meets a third part.
+    Cut at the T, the line is one edge of four triangles, which
+    :func:`separate_touching_sheets` sets apart.  Lines of contact come from
+    boxes and extrusions, so only edges along an axis, which are exact, are cut.
+    """
+    ends = np.sort(np.stack([triangles.ravel(), triangles[:, [1, 2, 0]].ravel()], 1), axis=1)
+    a, b = np.unique(ends, axis=0).T  # each edge once, though a cut may show one side only
+    cuts: dict[tuple[int, int], list[int]] = {}
+    for axis in range(3):
+        others = [o for o in range(3) if o != axis]
+        parallel = np.flatnonzero((vertices[a][:, others] == vertices[b][:, others]).all(axis=1))
+        if not len(parallel):
+            continue
+        # Lines by their two other coordinates, points on a line by their coordinate.
+        keys = np.concatenate([vertices[:, others], vertices[a[parallel]][:, others]])
+        _, line = np.unique(keys, axis=0, return_inverse=True)
+        line = line.ravel()
+        vertex_line, edge_line = line[: len(vertices)], line[len(vertices) :]
+        _, height = np.unique(vertices[:, axis], return_inverse=True)
+        height = height.ravel()
+        span = int(height.max()) + 1
+        order = np.argsort(vertex_line * span + height, kind="stable")
+        composite = (vertex_line * span + height)[order]
+        lo = np.minimum(height[a[parallel]], height[b[parallel]])
+        hi = np.maximum(height[a[parallel]], height[b[parallel]])
+        start = np.searchsorted(composite, edge_line * span + lo, side="right")
+        stop = np.searchsorted(composite, edge_line * span + hi, side="left")
+        for e in np.flatnonzero(stop > start).tolist():
+            u, v = int(a[parallel[e]]), int(b[parallel[e]])
+            inner = order[start[e] : stop[e]].tolist()
+            if vertices[u, axis] > vertices[v, axis]:
+                inner.reverse()
+            cuts[(u, v)] = inner
+    if not cuts:
+        return None
+    out = []
+    for tri in triangles.tolist():
+        for k in range(3):
+            u, v, w = tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]
+            inner = cuts.get((u, v)) or cuts.get((v, u), [])[::-1]
+            if inner:
+                chain = [u, *inner, v]
+                out += [[p, q, w] for p, q in zip(chain, chain[1:])]
+                break
+        else:
+            out.append(tri)
+    return np.array(out, np.int64)
+
+
+def separate_touching_sheets(vertices: np.ndarray, faces: np.ndarray):
+    """Vertices and faces with the sheets that meet along an edge of more than two
+    triangles apart.
+
+    OpenSCAD's 6 digits can merge two vertices that bound a sliver of solid,
+    and two solids touching along an edge meet so (in OpenSCAD's export, and in
+    manifold3d's once its equal vertices are welded, :func:`welded`): their
+    faces at the edge then number four (or six, ...).  Around such an edge the faces are taken
+    in angular order and each is paired with its neighbour across the solid
+    it bounds (the side its normal does not face), as manifold3d separates
+    parts that touch.  Every vertex is then given one copy per fan of
+    triangles joined across paired edges, so the sheets no longer share the
+    edge.  Vertices and faces come back as given when no edge is crowded or
+    the faces around one do not alternate solid and empty (the validation
+    then says where).
+    """
+    n = len(vertices)
+    a = faces.ravel()
+    b = faces[:, [1, 2, 0]].ravel()
+    keys = np.minimum(a, b) * n + np.maximum(a, b)
+    order = np.argsort(keys, kind="stable")
+    unique, first, counts = np.unique(keys[order], return_index=True, return_counts=True)
+    if (counts <= 2).all() or (counts % 2).any():
+        return vertices, faces
+    pairs = [order[first[counts == 2]], order[first[counts == 2] + 1]]
+    extra = []
+    for edge in np.flatnonzero(counts > 2).tolist():
+        halves = order[first[edge] : first[edge] + counts[edge]].tolist()
+        ring = _paired_round_edge(vertices, faces, halves)
+        if ring is None:
+            return vertices, faces
+        extra += ring
+    if extra:
+        extra = np.array(extra, np.int64).reshape(-1, 2)
+        pairs = [np.concatenate([pairs[0], extra[:, 0]]), np.concatenate([pairs[1], extra[:, 1]])]
+    h1, h2 = pairs  # half-edges k of triangle t as 3 t + k: corner k to corner k + 1
+    nxt = lambda h: h - h % 3 + (h % 3 + 1) % 3  # noqa: E731 - the half-edge's end corner
+    joins = np.concatenate([np.stack([h1, nxt(h2)], 1), np.stack([nxt(h1), h2], 1)])
+    fan = label_components(3 * len(faces), joins)
+    fans, new_id = np.unique(np.stack([a, fan], 1), axis=0, return_inverse=True)
+    return vertices[fans[:, 0]], new_id.reshape(-1, 3).astype(np.int64)
+
+
+def _paired_round_edge(vertices, faces, halves: list[int]) -> list[tuple[int, int]] | None:
+    """The half-edges of one crowded edge, paired across the solid (see above)."""
+    t0, k0 = divmod(halves[0], 3)
+    u, v = faces[t0][k0], faces[t0][(k0 + 1) % 3]
+    axis = vertices[v] - vertices[u]
+    axis = axis / np.linalg.norm(axis)
+    ring = []
+    for half in halves:
+        t, k = divmod(half, 3)
+        r = vertices[faces[t][(k + 2) % 3]] - vertices[u]  # toward the corner off the edge
+        r = r - axis * (r @ axis)
+        p, q, w = vertices[faces[t]]
+        ring.append((half, r, np.cross(q - p, w - p)))
+    x = ring[0][1] / (np.linalg.norm(ring[0][1]) or 1.0)
+    y = np.cross(axis, x)
+    angle = np.array([np.arctan2(r @ y, r @ x) % (2 * np.pi) for _, r, _ in ring])
+    # A face whose normal turns toward smaller angles has its solid toward larger
+    # ones: it pairs with the next face round, whose normal must turn the other way.
+    after = np.array([normal @ np.cross(axis, r) < 0 for _, r, normal in ring])
+    # Faces on top of each other (a gap closed by the rounding) are one angle: the
+    # one that ends a solid comes first, so that the gap between them is empty.
+    by_angle = np.argsort(angle, kind="stable")
+    group = np.concatenate([[0], np.cumsum(np.diff(angle[by_angle]) > 1e-9)])
+    tier = np.empty(len(ring), np.int64)
+    tier[by_angle] = group
+    if tier[by_angle[-1]] > 0 and angle[by_angle[-1]] > 2 * np.pi - 1e-9:
+        tier[tier == tier[by_angle[-1]]] = 0  # the last angle is the first, round
+    ring_order = np.lexsort((after, tier))
+    ring = [ring[i] for i in ring_order]
+    solid_after = after[ring_order].tolist()
+    if not solid_after[0]:
+        ring, solid_after = ring[1:] + ring[:1], solid_after[1:] + solid_after[:1]
+    if solid_after != [True, False] * (len(ring) // 2):
+        return None
+    return [(ring[i][0], ring[i + 1][0]) for i in range(0, len(ring), 2)]
 
 
 def _point(p) -> str:

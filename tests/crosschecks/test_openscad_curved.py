@@ -23,6 +23,7 @@ from reeb_scad.api import mesh_reeb_graph, parse_tree
 from reeb_scad.errors import BadValueError, InputFileError
 from reeb_scad.mesh.files import load_mesh
 from reeb_scad.mesh.meshing import mesh_tree
+from reeb_scad.mesh.surface import TriangleMesh
 
 SAME = "same vertices"
 CUT = "cut"  # a boolean: volume and graphs
@@ -181,6 +182,11 @@ def _binary():
     openscad()
 
 
+def _six_digits(points: np.ndarray) -> np.ndarray:
+    """The numbers as OpenSCAD writes them in an .off file: 6 significant digits."""
+    return np.vectorize(lambda x: float(f"{x:.6g}"))(points)
+
+
 def _nearest(a: np.ndarray, b: np.ndarray) -> float:
     """The largest distance from a point of ``a`` to the nearest point of ``b``."""
     worst = 0.0
@@ -219,9 +225,13 @@ def check_against_openscad(source: str, kind: str, workdir) -> None:
         assert len(ours.vertices) == len(theirs.vertices)
         assert _nearest(ours.vertices, theirs.vertices) <= tol
         assert _nearest(theirs.vertices, ours.vertices) <= tol
+    # Ours with its vertices printed as OpenSCAD prints them (6 digits).
+    printed = TriangleMesh(_six_digits(ours.vertices), ours.triangles)
     if kind != STRETCHED:
+        # A long thin outline moves by its length times the rounding: more than 1e-4
+        # of its volume.
         # abs: OpenSCAD writes a polyhedron given inside out as it is; we turn it out.
-        assert ours.volume() == pytest.approx(abs(theirs.volume()), rel=1e-4)
+        assert printed.volume() == pytest.approx(abs(theirs.volume()), rel=1e-4)
     assert np.allclose(ours.vertices.min(axis=0), theirs.vertices.min(axis=0), atol=tol)
     assert np.allclose(ours.vertices.max(axis=0), theirs.vertices.max(axis=0), atol=tol)
     assert _genera(ours) == _genera(theirs)  # the parts, and the genus of each
@@ -232,6 +242,10 @@ def check_against_openscad(source: str, kind: str, workdir) -> None:
         for domain in ("solid", "surface"):
             mine = mesh_reeb_graph(ours, axis, domain=domain)
             other = mesh_reeb_graph(theirs, axis, domain=domain)
+            if not close_graphs(mine, other, tol):
+                # OpenSCAD's 6 digits can make heights 5e-5 apart one height, and a
+                # tie changes the nodes: then ours, printed so, must have its graph.
+                mine = mesh_reeb_graph(printed, axis, domain=domain)
             assert close_graphs(mine, other, tol), (axis, domain, _describe(mine), _describe(other))
 
 

@@ -1,9 +1,10 @@
 """OpenSCAD 2021.01's .off export against manifold3d's mesh of our boxes.
 
 Volume, bounding box and number of parts must agree; the mesh method on
-OpenSCAD's mesh must give the same graph as on ours.  Models with edge or
-corner contacts are left out of the graph and part checks: OpenSCAD's output
-is not a manifold there (it warns so), and load_mesh rejects it.
+OpenSCAD's mesh must give the same graph as on ours.  Where boxes touch only
+along an edge or at a corner OpenSCAD's output is not a manifold (it warns
+so): load_mesh sets the sheets there apart, as contact through area has it,
+and ours are set apart so too (manifold3d joins some of them).
 """
 
 from fractions import Fraction
@@ -12,15 +13,13 @@ import numpy as np
 import pytest
 import trimesh
 from conftest import MODELS
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from openscad import export, openscad
 from oracle import same_graph, signature
-from strategies import exact_boxes, to_array, to_scad
+from strategies import exact_boxes, to_scad
 
 import reeb_scad
 from reeb_scad.api import mesh_reeb_graph
-from reeb_scad.contacts import touching_pairs
-from reeb_scad.errors import ReebScadError
 from reeb_scad.mesh.files import load_mesh
 from reeb_scad.mesh.meshing import mesh_boxes
 
@@ -32,10 +31,6 @@ def _binary():
     openscad()
 
 
-def _thin_contacts(boxes) -> bool:
-    return bool((touching_pairs(boxes)[1] < 2).any())
-
-
 def _check(source: str, workdir, axes) -> None:
     boxes = reeb_scad.parse(source).boxes
     done, out = export(source, workdir, ".off")
@@ -45,10 +40,6 @@ def _check(source: str, workdir, axes) -> None:
     assert abs(theirs.volume) == pytest.approx(ours.volume, rel=1e-6)
     lo, hi = boxes[:, 0].min(axis=0), boxes[:, 1].max(axis=0)
     assert np.allclose(theirs.bounds, [lo, hi], atol=1e-5)
-    if _thin_contacts(boxes):
-        with pytest.raises(ReebScadError, match="not a closed 2-manifold"):
-            load_mesh(out)
-        return
     their_mesh = load_mesh(out)
     assert their_mesh.components().max() + 1 == ours.parts
     for axis in axes:
@@ -64,6 +55,4 @@ def test_model_files_mesh_as_openscad(name, tmp_path):
 @settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(exact=exact_boxes(step=Fraction(1, 2), max_boxes=5))
 def test_random_models_mesh_as_openscad(exact, tmp_path):
-    boxes = to_array(exact)
-    assume(not _thin_contacts(boxes))
     _check(to_scad(exact), tmp_path, range(3))

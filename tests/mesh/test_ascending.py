@@ -12,7 +12,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oracle import same_graph, signature
 from peers import cereeberus_graph
-from strategies import models, no_thin_contacts
+from strategies import models
 
 import reeb_scad
 from reeb_scad.api import mesh_reeb_graph
@@ -67,8 +67,8 @@ def test_raw_graph_has_genus_many_loops_per_component(boxes, axis):
 
 @settings(max_examples=150)
 @given(models("integer"), AXIS)
-def test_mesh_equals_sweep_without_holes_or_thin_contacts(boxes, axis):
-    assume(no_thin_contacts(boxes) and find_hole(boxes, axis) is None)
+def test_mesh_equals_sweep_without_holes(boxes, axis):
+    assume(find_hole(boxes, axis) is None)
     assert same_graph(
         reeb_scad.reeb_graph(boxes, axis, method="mesh"), reeb_scad.reeb_graph(boxes, axis)
     )

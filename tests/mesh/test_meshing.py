@@ -4,10 +4,10 @@ boxes that touch only along an edge."""
 import networkx as nx
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from oracle import grid_inside
-from strategies import models, no_thin_contacts
+from strategies import models
 
 import reeb_scad
 from reeb_scad.mesh.meshing import mesh_boxes
@@ -30,23 +30,20 @@ def test_mesh_volume(boxes):
 
 @settings(max_examples=100)
 @given(models("half"))
-def test_mesh_parts_are_the_solid_components_without_thin_contacts(boxes):
-    assume(no_thin_contacts(boxes))
+def test_mesh_parts_are_the_solid_components(boxes):
     parts = nx.number_weakly_connected_components(reeb_scad.reeb_graph(boxes))
     assert mesh_boxes(boxes).parts == parts
 
 
-def test_manifold3d_joins_some_edge_contacts():
-    """A known difference: manifold3d's resolution of edge contacts is its own.
-
-    Two cubes on an edge come out as two parts, but a cube touching an L of
-    two others along two edges that meet at a point is joined to it, so the
-    mesh route sees one part where contact through area sees two.
-    """
+def test_edge_contacts_that_manifold3d_joins_are_set_apart():
+    """manifold3d joins a cube to an L of two others that it touches along two edges
+    meeting at a point (a long edge on one side, two short ones on the other); cut
+    at the T and set apart across the solid, they are the two parts that contact
+    through area makes."""
     two = np.array([[[0, 0, 0], [1, 1, 1]], [[1, 1, 0], [2, 2, 1]]], float)
     assert mesh_boxes(two).parts == 2
     three = np.array(
         [[[4, 0, 1], [5, 1, 2]], [[4, 1, 0], [6, 2, 1]], [[5, 0, 0], [6, 1, 1]]], float
     )
-    assert mesh_boxes(three).parts == 1
+    assert mesh_boxes(three).parts == 2
     assert nx.number_weakly_connected_components(reeb_scad.reeb_graph(three)) == 2

@@ -72,7 +72,6 @@ def test_both_graphs_equal_the_exact_sweeps_in_general_position(boxes, axis):
 
 
 def _equal_to_the_exact_sweeps(boxes, axis):
-    assume(no_thin_contacts(boxes))
     surface, solid = _graphs(mesh_boxes(boxes).mesh, axis)
     assert same_graph(solid, reeb_scad.reeb_graph(boxes, axis, method="sweep"))
     assert same_graph(surface, reeb_scad.reeb_graph(boxes, axis, "surface", method="sweep"))
@@ -99,6 +98,8 @@ def test_solid_graph_equals_cereeberus_on_tetrahedra(name, axis):
 @settings(max_examples=40, deadline=None)
 @given(models("integer", max_boxes=6), AXIS)
 def test_solid_graph_equals_cereeberus_on_tetrahedra_of_boxes(boxes, axis):
+    # Tetrahedra that share an edge or a corner are joined there: the peer cannot
+    # follow connection through area, so contacts of no area are left out.
     assume(no_thin_contacts(boxes))
     mesh = mesh_boxes(boxes).mesh
     _, solid = _graphs(mesh, axis)
