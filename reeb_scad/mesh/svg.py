@@ -10,11 +10,11 @@ module reads a drawing the same way, so that the outline is OpenSCAD's:
   into 20 straight pieces, arcs into ``|sweep| / 18 + 4`` (W3C's endpoint
   parametrisation, in degrees), circles and ellipses into 40, rounded
   rectangles drawn as paths of arcs (their numbers printed to 6 digits);
-- an open subpath, a ``line`` and a ``polyline`` are stroked
-  as Clipper 6 strokes them for OpenSCAD (:func:`stroke`) by their own ``stroke-width`` (1 below
-  0.01), ``stroke-linecap`` and ``stroke-linejoin``, from the attribute or
-  else the ``style``; a path that has a ``z`` anywhere strokes only its open
-  subpaths that a later ``M`` starts after;
+- an open subpath, a ``line`` and a ``polyline`` are stroked as Clipper 6
+  strokes them for OpenSCAD (:func:`stroke`), by their own ``stroke-width``
+  (1 below 0.01), ``stroke-linecap`` and ``stroke-linejoin``, from the
+  attribute or else the ``style``; a path that has a ``z`` anywhere strokes
+  only its open subpaths that a later ``M`` starts after;
 - the points go through the shape's ``transform`` and its groups' (``matrix``,
   ``translate``, ``scale``, ``rotate`` about a point, ``skewX``, ``skewY``),
   then the page's: ``width`` and ``height`` in mm (a number without a unit is
@@ -22,7 +22,11 @@ module reads a drawing the same way, so that the outline is OpenSCAD's:
   ``preserveAspectRatio`` says, and y flipped so that the page's bottom edge
   is ``y = 0`` (``center=true`` centres the drawing's box instead);
 - each shape's paths make its area by the even-odd rule, in OpenSCAD's fixed
-  point (2^-16), and the shapes' areas are united.
+  point (2^-16), and the shapes' areas are united, by pyclipper's Clipper
+  6.4.2 as by OpenSCAD's own copy of it, outlines cleaned as it cleans them.
+
+A drawing with no ``viewBox`` has user units of 1 mm, whatever its ``width``
+and ``height`` say, as in OpenSCAD.
 
 Numbers are read as OpenSCAD reads them, which is not as a browser does: a
 number with anything after it (``10px`` as a shape's attribute, ``5%``) is
@@ -45,8 +49,8 @@ from reeb_scad.scad.builtin_functions import atan2_degrees, cos_degrees, sin_deg
 INCH_MM = 25.4
 
 #: The shape elements OpenSCAD reads, and the containers among them.
-SHAPES = ("circle", "ellipse", "line", "text", "tspan", "polygon", "polyline", "rect", "svg")
-SHAPES += ("path", "g")
+SHAPES = ("circle", "ellipse", "line", "text", "tspan", "polygon", "polyline", "rect", "svg",
+          "path", "g")  # fmt: skip
 CONTAINERS = ("svg", "g", "text", "tspan")
 
 #: A number as Boost Spirit's ``double_`` reads it, taken whole (atomic), as it is there.
