@@ -46,14 +46,15 @@ def test_cup_differs_from_its_solid_graph_by_its_hollow():
     assert verdicts["surface sweep", "mesh"].agree and result.ok
 
 
-def test_thin_contacts_explain_a_mesh_difference():
+def test_the_mesh_keeps_edge_contacts_apart_as_the_sweeps_do():
+    # manifold3d joins the cube to the L it touches along two edges; the mesh route
+    # sets them apart again, so every method agrees.
     three = np.array(
         [[[4, 0, 1], [5, 1, 2]], [[4, 1, 0], [6, 2, 1]], [[5, 0, 0], [6, 1, 1]]], float
     )
     result = compare(Model(three), "x")
     verdicts = {(v.first, v.second): v for v in result.verdicts}
-    mesh = verdicts["surface sweep", "mesh"]
-    assert not mesh.agree and "touch only at an edge or corner" in mesh.reason and result.ok
+    assert verdicts["surface sweep", "mesh"].agree and result.ok
     assert verdicts["sweep", "surface sweep"].agree
 
 

@@ -140,8 +140,8 @@ def welded(vertices: np.ndarray, triangles: np.ndarray):
     Ids follow the first vertex at each place; a mesh with no two vertices at
     one place comes back as it is.
     """
-    unique, first, inverse = np.unique(vertices, axis=0, return_index=True, return_inverse=True)
-    changed = len(unique) < len(vertices)
+    first, inverse = _unique_rows(vertices)
+    changed = len(first) < len(vertices)
     if changed:
         rank = np.empty(len(first), np.int64)
         rank[np.argsort(first, kind="stable")] = np.arange(len(first))
@@ -194,6 +194,20 @@ def _with_midpoints(vertices: np.ndarray, triangles: np.ndarray, edges: np.ndarr
     return vertices, np.array(out[::-1], np.int64)
 
 
+def _unique_rows(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The index of the first of each distinct row (in sorted order of the rows) and
+    each row's number among them: ``np.unique(rows, axis=0)``'s index and inverse,
+    by a sort of the columns (several times faster than its sort of whole rows)."""
+    order = np.lexsort(rows.T[::-1])
+    sorted_rows = rows[order]
+    new = np.ones(len(rows), bool)
+    new[1:] = (sorted_rows[1:] != sorted_rows[:-1]).any(axis=1)
+    group = np.cumsum(new) - 1
+    inverse = np.empty(len(rows), np.int64)
+    inverse[order] = group
+    return order[new], inverse
+
+
 def _split_at_vertices_on_edges(vertices: np.ndarray, triangles: np.ndarray):
     """The triangles with each axis-parallel edge that passes through other vertices cut
     there (each triangle at one such edge, fanned from its opposite corner); ``None``
@@ -205,8 +219,10 @@ def _split_at_vertices_on_edges(vertices: np.ndarray, triangles: np.ndarray):
     :func:`separate_touching_sheets` sets apart.  Lines of contact come from
     boxes and extrusions, so only edges along an axis, which are exact, are cut.
     """
+    n = len(vertices)
     ends = np.sort(np.stack([triangles.ravel(), triangles[:, [1, 2, 0]].ravel()], 1), axis=1)
-    a, b = np.unique(ends, axis=0).T  # each edge once, though a cut may show one side only
+    a, b = np.divmod(np.unique(ends[:, 0] * n + ends[:, 1]), n)  # each edge once, though a
+    # cut may show one side of it only
     cuts: dict[tuple[int, int], list[int]] = {}
     for axis in range(3):
         others = [o for o in range(3) if o != axis]
@@ -215,8 +231,7 @@ def _split_at_vertices_on_edges(vertices: np.ndarray, triangles: np.ndarray):
             continue
         # Lines by their two other coordinates, points on a line by their coordinate.
         keys = np.concatenate([vertices[:, others], vertices[a[parallel]][:, others]])
-        _, line = np.unique(keys, axis=0, return_inverse=True)
-        line = line.ravel()
+        _, line = _unique_rows(keys)
         vertex_line, edge_line = line[: len(vertices)], line[len(vertices) :]
         _, height = np.unique(vertices[:, axis], return_inverse=True)
         height = height.ravel()
