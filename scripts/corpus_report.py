@@ -49,6 +49,8 @@ def measure(name: str, env: dict) -> dict:
     row = {"name": name, "same": not problems, "openscad_s": theirs, "reeb_scad_s": ours}
     try:
         model = reeb_scad.load(path)
+        if model.curved is not None:  # meshed: the first node that is not a box
+            raise model.curved
     except ReebScadError as exc:
         row["boxes"] = None
         row["why"] = exc.message.split(";")[0]
