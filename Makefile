@@ -30,7 +30,7 @@ lint: $(BIN)/.installed
 	$(BIN)/ruff check reeb_scad tests bench scripts
 
 test: $(BIN)/.installed tools lint
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto
 
 # The seed paper's Figures 1, 8 and 9, from the models in models/ (PNG and SVG),
 # and a curved model beside its graph (figures/mug.png).
