@@ -101,7 +101,7 @@ def cross_section(mesher, node: Node):
 
 
 #: OpenSCAD hands 2D geometry to Clipper in fixed point, 2^16 steps a unit.
-_CLIPPER_SCALE = 2.0**16
+CLIPPER_SCALE = 2.0**16
 
 
 def fixed_point(shape):
@@ -119,9 +119,9 @@ def fixed_point(shape):
         return shape
     polygons = []
     for p in shape.to_polygons():
-        cleaned = clean_polygon(np.trunc(np.asarray(p) * _CLIPPER_SCALE))
+        cleaned = clean_polygon(np.trunc(np.asarray(p) * CLIPPER_SCALE))
         if len(cleaned) >= 3:
-            polygons.append(cleaned / _CLIPPER_SCALE)
+            polygons.append(cleaned / CLIPPER_SCALE)
     return CrossSection(polygons)
 
 
@@ -205,7 +205,7 @@ def _round_offset(shape, delta: float, n: int):
     """
     from manifold3d import CrossSection
 
-    delta = delta * _CLIPPER_SCALE
+    delta = delta * CLIPPER_SCALE
     # OpenSCAD's degree cosine: cos(30) is sqrt(3) / 2 to the last bit, and a corner
     # of 1.5 steps rounds down, not up, as it does there.
     tolerance = min(abs(delta) * (1 - cos_degrees(180 / n)), abs(delta) * 0.25)
@@ -217,7 +217,7 @@ def _round_offset(shape, delta: float, n: int):
     per_radian = steps / (2 * math.pi)
     paths = []
     for contour in shape.to_polygons():
-        points = np.trunc(np.asarray(contour, float) * _CLIPPER_SCALE)
+        points = np.trunc(np.asarray(contour, float) * CLIPPER_SCALE)
         if len(points) < 3:
             continue
         edges = np.roll(points, -1, axis=0) - points
@@ -242,7 +242,7 @@ def _round_offset(shape, delta: float, n: int):
                 out.append(p + np.array([x, y]) * delta)
                 x, y = x * step_cos - step_sin * y, x * step_sin + y * step_cos
             out.append(p + nj * delta)
-        paths.append(_round_half_away(np.array(out)) / _CLIPPER_SCALE)
+        paths.append(_round_half_away(np.array(out)) / CLIPPER_SCALE)
     return CrossSection(paths) if paths else CrossSection()
 
 

@@ -730,13 +730,13 @@ def _united(shapes: list[list[np.ndarray]], warn, pos) -> list[np.ndarray]:
     clip of a nonzero union, and every outline cleaned."""
     import pyclipper
 
-    from reeb_scad.mesh.planar import _CLIPPER_SCALE, clean_polygon
+    from reeb_scad.mesh.planar import CLIPPER_SCALE, clean_polygon
 
     union, first, skipped = pyclipper.Pyclipper(), True, 0
     for outlines in shapes:
         paths = []
         for outline in outlines:
-            grid = np.trunc(outline * _CLIPPER_SCALE)
+            grid = np.trunc(outline * CLIPPER_SCALE)
             if np.isfinite(grid).all() and np.abs(grid).max() < 2.0**62:
                 paths.append(grid.astype(np.int64).tolist())
             else:
@@ -762,5 +762,5 @@ def _united(shapes: list[list[np.ndarray]], warn, pos) -> list[np.ndarray]:
     for contour in pyclipper.PolyTreeToPaths(tree):
         cleaned = clean_polygon(np.array(contour, float))
         if len(cleaned) >= 3:
-            result.append(cleaned / _CLIPPER_SCALE)
+            result.append(cleaned / CLIPPER_SCALE)
     return result

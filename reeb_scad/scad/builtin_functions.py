@@ -148,12 +148,8 @@ def tan_degrees(x: float) -> float:
 def atan2_degrees(y: float, x: float) -> float:
     """atan2 in degrees as OpenSCAD's ``atan2_degrees``: a whole degree when within 3e-14."""
     degrees = math.degrees(math.atan2(y, x))
-    whole = _round_half_away(degrees)
+    whole = _rounding("round")(degrees)  # C's round, as OpenSCAD's
     return whole if abs(degrees - whole) < 3.0e-14 else degrees
-
-
-def _round_half_away(x: float) -> float:
-    return math.copysign(math.floor(abs(x) + 0.5), x) if math.isfinite(x) else x
 
 
 def _tan(x):
