@@ -694,8 +694,9 @@ def svg_loops(shapes: list[Shape], dpi: float, center: bool) -> list[list[np.nda
         for path in shape.paths:
             if len(path) >= 3:
                 points = np.array(path, float)
-                x = scale[0] * (-origin[0] + points[:, 0]) - cx
-                y = scale[1] * (-origin[1] - points[:, 1]) + cy
+                with np.errstate(invalid="ignore", over="ignore"):  # such paths are left
+                    x = scale[0] * (-origin[0] + points[:, 0]) - cx  # out with a warning
+                    y = scale[1] * (-origin[1] - points[:, 1]) + cy
                 outlines.append(np.column_stack([x, y]))
         loops.append(outlines)
     return loops
