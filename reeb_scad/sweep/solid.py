@@ -300,15 +300,17 @@ class _Sweep:
             find(label[box])
             witness.setdefault(label[box], box)
         for box in starts:
-            row = nb[ptr[box] : ptr[box + 1]]
-            # Each touched label once, in the order met (neighbours often share one).
-            touched = dict.fromkeys([label[other] for other in row if active[other]])
-            if not witness.keys() >= touched.keys():
-                for other in row:
-                    if active[other]:
-                        witness.setdefault(label[other], other)
-            touched.update((-1 - other, None) for other in row if starting[other])
-            absorb(find(-1 - box), touched)
+            joined = []
+            for other in nb[ptr[box] : ptr[box + 1]]:
+                if active[other]:
+                    key = label[other]
+                    witness.setdefault(key, other)
+                elif starting[other]:
+                    key = -1 - other
+                else:
+                    continue
+                joined.append(key)
+            absorb(find(-1 - box), joined)
         for first, second, dim in self.weak.at_height.get(k, ()):
             if active[first] and active[second] and label[first] == label[second]:
                 continue  # one component already (and its label need not be a key)
@@ -316,11 +318,17 @@ class _Sweep:
             b = find(label[second]) if active[second] else find(-1 - second)
             if a != b:
                 self.found_weak.append(WeakContact(first, second, dim, height))
-        groups = [
-            _Group([key for key in members if key >= 0], [-1 - key for key in members if key < 0])
-            for members in keys.to_sets()
-        ]
-        return groups, witness
+        groups: dict[int, _Group] = {}
+        for key in keys:
+            root = find(key)
+            group = groups.get(root)
+            if group is None:
+                group = groups[root] = _Group([], [])
+            if key >= 0:
+                group.labels.append(key)
+            else:
+                group.new_boxes.append(-1 - key)
+        return list(groups.values()), witness
 
     def _settle(self, group: _Group, height: float, step: Step | None) -> None:
         """Split what lost boxes; make a node wherever the group is not regular."""
@@ -451,29 +459,14 @@ class _State:
         """The labels of the components ``host`` falls into once ``ended`` are gone.
 
         Searches start from the ended boxes' active neighbours (one search
-        for neighbours touching each other) and take one step each in turn;
-        searches that meet merge.  When at most one merged search is still
-        running, the others are whole components: they get new labels, and
-        the one still running keeps ``host`` unexplored.
+        for neighbours touching each other) and race (see :func:`_race`).
         Which search owns a box is kept in per-box lists stamped with a
         generation number, so nothing needs clearing between calls.
         """
-        self.generation += 1
-        seeds = self._seeds(ended)
-        if len(seeds) <= 1:
-            return [host]
-        # Seeds that touch each other are one search from the start; in dense
-        # models this alone usually settles that nothing split.
-        groups = _touching_groups(seeds, self.ptr, self.nb)
-        if len(groups) == 1:
-            return [host]
-        race = _Race(self, groups)
-        race.run()
-        return [host] + [self._relabel_piece(piece, host) for piece in race.pieces()]
-
-    def _seeds(self, ended: list[int]) -> list[int]:
-        """The active neighbours of the ended boxes, each stamped as reached."""
+        # The seeds are gathered here, not in a helper: this runs once per
+        # ended box, and a call more per box is measurable on dense models.
         active, ptr, nb, stamp, owner = self.active, self.ptr, self.nb, self.stamp, self.owner
+        self.generation += 1
         gen = self.generation
         seeds: list[int] = []
         for b in ended:
@@ -482,78 +475,76 @@ class _State:
                     stamp[o] = gen
                     owner[o] = len(seeds)
                     seeds.append(o)
-        return seeds
+        if len(seeds) <= 1:
+            return [host]
+        # Seeds that touch each other are one search from the start; in dense
+        # models this alone usually settles that nothing split.
+        groups = _touching_groups(seeds, ptr, nb)
+        if len(groups) == 1:
+            return [host]
+        labels = [host]
+        for piece in _race(self, groups):
+            new = self.new_label(len(piece))
+            label = self.label
+            for box in piece:
+                label[box] = new
+            self.size[host] -= len(piece)
+            labels.append(new)
+        return labels
 
-    def _relabel_piece(self, piece: list[int], host: int) -> int:
-        """A piece split off ``host`` gets a label of its own; the label."""
-        new = self.new_label(len(piece))
-        label = self.label
-        for box in piece:
-            label[box] = new
-        self.size[host] -= len(piece)
-        return new
 
+def _race(state: _State, groups: list[list[int]]) -> list[list[int]]:
+    """The whole pieces split off, smallest first, by searches from ``groups`` of seeds.
 
-class _Race:
-    """Searches from groups of seeds, one step each in turn, merging where they
-    meet, until at most one merged search is still running."""
-
-    def __init__(self, state: _State, groups: list[list[int]]) -> None:
-        self.state = state
-        self.groups = groups
-        owner = state.owner
-        for g, group in enumerate(groups):
-            for box in group:
-                owner[box] = g
-        self.merged = UnionFind()
-        self.running = dict.fromkeys(range(len(groups)), 1)  # root -> its searches running
-        self.queues = [group[:] for group in groups]
-
-    def run(self) -> None:
-        state, groups, queues, running = self.state, self.groups, self.queues, self.running
-        active, ptr, nb = state.active, state.ptr, state.nb
-        stamp, owner, gen = state.stamp, state.owner, state.generation
-        root, union = self.merged.find, self.merged.union
-        order = list(range(len(groups)))
-        while len(running) > 1:
-            for g in order:
-                queue = queues[g]
-                box = queue.pop()
-                a = root(g)  # stays g's root: unions below keep a on top
-                for other in nb[ptr[box] : ptr[box + 1]]:
-                    if stamp[other] != gen:
-                        if active[other]:
-                            stamp[other] = gen
-                            owner[other] = g
-                            queue.append(other)
-                            groups[g].append(other)
-                    elif owner[other] != g:
-                        b = root(owner[other])
-                        if a != b:
-                            union(a, b)
-                            running[a] = running.pop(a) + running.pop(b)
-                if not queue:
-                    r = root(g)
-                    running[r] -= 1
-                    if running[r] == 0:
-                        del running[r]
-                if len(running) <= 1:
-                    break
-            order = [g for g in order if queues[g]]
-
-    def pieces(self) -> list[list[int]]:
-        """The whole pieces split off, smallest first; the largest keeps the host
-        label when no search is left running."""
-        root = self.merged.find
-        pieces: dict[int, list[int]] = {}
-        for g, group in enumerate(self.groups):
-            r = root(g)
-            if r not in self.running:
-                pieces.setdefault(r, []).extend(group)
-        done = sorted(pieces.values(), key=len)
-        if not self.running:
-            done.pop()  # the largest whole piece keeps the host label
-        return done
+    The searches take one step each in turn and merge where they meet, until
+    at most one merged search is still running: the others have found whole
+    components.  The one still running keeps the host label unexplored; when
+    none is, the largest whole piece keeps it.  ``groups`` grow into the
+    boxes each search reached.
+    """
+    active, ptr, nb = state.active, state.ptr, state.nb
+    stamp, owner, gen = state.stamp, state.owner, state.generation
+    for g, group in enumerate(groups):
+        for box in group:
+            owner[box] = g
+    merged = UnionFind()
+    root, union = merged.find, merged.union
+    running = dict.fromkeys(range(len(groups)), 1)  # root -> its searches running
+    queues = [group[:] for group in groups]
+    order = list(range(len(groups)))
+    while len(running) > 1:
+        for g in order:
+            queue = queues[g]
+            box = queue.pop()
+            for other in nb[ptr[box] : ptr[box + 1]]:
+                if stamp[other] != gen:
+                    if active[other]:
+                        stamp[other] = gen
+                        owner[other] = g
+                        queue.append(other)
+                        groups[g].append(other)
+                elif owner[other] != g:
+                    a, b = root(g), root(owner[other])
+                    if a != b:
+                        union(a, b)
+                        running[a] = running.pop(a) + running.pop(b)
+            if not queue:
+                r = root(g)
+                running[r] -= 1
+                if running[r] == 0:
+                    del running[r]
+            if len(running) <= 1:
+                break
+        order = [g for g in order if queues[g]]
+    pieces: dict[int, list[int]] = {}
+    for g, group in enumerate(groups):
+        r = root(g)
+        if r not in running:
+            pieces.setdefault(r, []).extend(group)
+    done = sorted(pieces.values(), key=len)
+    if not running:
+        done.pop()  # the largest whole piece keeps the host label
+    return done
 
 
 def _touching_groups(seeds: list[int], ptr: list[int], nb: list[int]) -> list[list[int]]:
