@@ -48,6 +48,8 @@ class RawGraph:
 
 
 def node_kind(down: int, up: int) -> str:
+    """What a node with ``down`` arcs below and ``up`` above is (one below and
+    one above, a regular node kept for show, counts as a join)."""
     if down == 0:
         return "min"
     if up == 0:
@@ -57,6 +59,20 @@ def node_kind(down: int, up: int) -> str:
     if down == 1:
         return "split"
     return "saddle"
+
+
+_KINDS = ("min", "max", "join", "split", "saddle")
+
+
+def node_kinds(down: np.ndarray, up: np.ndarray) -> list[str]:
+    """:func:`node_kind` of every node at once (a function call per node costs
+    a tenth of a second per million nodes).
+
+    >>> node_kinds(np.array([0, 1, 1, 1, 2]), np.array([2, 0, 1, 2, 2]))
+    ['min', 'max', 'join', 'split', 'saddle']
+    """
+    code = np.select([down == 0, up == 0, up == 1, down == 1], [0, 1, 2, 3], 4)
+    return [_KINDS[c] for c in code.tolist()]
 
 
 class ArrayGraph:
@@ -80,7 +96,9 @@ class ArrayGraph:
     def __init__(self, attributes: dict, heights, points, down, up, arcs: np.ndarray) -> None:
         self.graph = attributes
         self._heights, self._points = heights, points
-        self._down, self._up = down, up
+        down, up = np.asarray(down, np.int64), np.asarray(up, np.int64)
+        self._kinds = node_kinds(down, up)
+        self._down, self._up = down.tolist(), up.tolist()
         self.arcs = arcs
 
     def number_of_nodes(self) -> int:
@@ -103,10 +121,11 @@ class ArrayGraph:
 
     def node_attributes(self) -> list[dict]:
         """Each node's attributes, as the networkx graph holds them."""
-        kinds = [node_kind(a, b) for a, b in zip(self._down, self._up)]
         return [
             {"height": hi, "kind": k, "down": di, "up": ui, "x": pi[0], "y": pi[1], "z": pi[2]}
-            for hi, k, di, ui, pi in zip(self._heights, kinds, self._down, self._up, self._points)
+            for hi, k, di, ui, pi in zip(
+                self._heights, self._kinds, self._down, self._up, self._points
+            )
         ]
 
     def nodes(self, data: bool | str = False):
@@ -114,7 +133,7 @@ class ArrayGraph:
         if data is False:
             return iter(self)
         if data == "kind":  # what the summaries count: no dicts needed
-            return enumerate(node_kind(a, b) for a, b in zip(self._down, self._up))
+            return enumerate(self._kinds)
         attributes = self.node_attributes()
         if data is True:
             return enumerate(attributes)
@@ -172,8 +191,9 @@ def build_arrays(
     down = np.bincount(arcs[:, 1], minlength=len(order))
     up = np.bincount(arcs[:, 0], minlength=len(order))
     attributes = {"axis": axis, "domain": domain, "method": method}
-    h, p = heights[order].tolist(), points[order].tolist()
-    return ArrayGraph(attributes, h, p, down.tolist(), up.tolist(), arcs)
+    with paused_gc():  # a list per point, no cycles
+        h, p = heights[order].tolist(), points[order].tolist()
+    return ArrayGraph(attributes, h, p, down, up, arcs)
 
 
 def as_networkx(graph: nx.MultiDiGraph | ArrayGraph) -> nx.MultiDiGraph:
