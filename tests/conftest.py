@@ -1,4 +1,5 @@
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -21,12 +22,20 @@ def models_dir() -> Path:
     return MODELS
 
 
+#: What the CLI says on stderr of a stage that has run two seconds: on a loaded
+#: machine any stage may, so tests that read stderr whole leave these lines out.
+HEARTBEAT = re.compile(r"^reeb-scad: [^\n]* \(\d+ s\)\n", re.MULTILINE)
+
+
 def run_cli(*args, stdin=None) -> subprocess.CompletedProcess:
-    """``reeb-scad ARGS`` in a fresh interpreter, as a user runs it."""
-    return subprocess.run(
+    """``reeb-scad ARGS`` in a fresh interpreter, as a user runs it (its stderr
+    without the :data:`HEARTBEAT` lines)."""
+    done = subprocess.run(
         [sys.executable, "-m", "reeb_scad", *map(str, args)],
         capture_output=True,
         text=True,
         input=stdin,
         timeout=300,
     )
+    done.stderr = HEARTBEAT.sub("", done.stderr)
+    return done

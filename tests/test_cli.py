@@ -287,7 +287,8 @@ def test_progress_on_stderr_for_long_sweeps(capsys, monkeypatch, tmp_path, domai
     path.write_text("".join(f"translate([{i / 2}, 0, {i}]) cube(1);\n" for i in range(100)))
     args = [str(path), "--domain", domain, "--json", str(tmp_path / "g.json")]
     assert cli.main(args) == 0
-    err = capsys.readouterr().err.splitlines()
+    # Only the sweep's lines: with PROGRESS_AFTER at 0 other stages may report too.
+    err = [e for e in capsys.readouterr().err.splitlines() if e.startswith("reeb-scad: sweep ")]
     assert err == [f"reeb-scad: sweep {p}% ({d} of 101 heights)" for p, d in ((49, 50), (99, 100))]
     # A sweep that ends before PROGRESS_AFTER says nothing.
     monkeypatch.setattr(cli, "PROGRESS_AFTER", 60.0)
