@@ -19,6 +19,7 @@ from reeb_scad.errors import Diagnostic, ReebScadError, UnsupportedError
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.mesh.files import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
+from reeb_scad.model import Model
 from reeb_scad.readwrite import WRITERS, write_outputs
 from reeb_scad.scad import parser as parser_module
 from reeb_scad.scad.parser import decode_source, read_limited, read_source
@@ -139,6 +140,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "model", help="the .scad file, a mesh file (.off .stl .obj .ply), or - for standard input"
     )
+    _add_graph_options(parser)
+    _add_output_options(parser)
+    _add_run_options(parser)
+    return parser
+
+
+def _add_graph_options(parser: argparse.ArgumentParser) -> None:
+    """Which graph: the height, the method and domain, the program's variables."""
     parser.add_argument(
         "--axis",
         choices=("x", "y", "z"),
@@ -181,6 +190,10 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="NAME=VALUE",
         help="set a variable, overriding the model's own assignment (as OpenSCAD's -D)",
     )
+
+
+def _add_output_options(parser: argparse.ArgumentParser) -> None:
+    """One flag per writer, and ``--csg``."""
     out = parser.add_argument_group("output (each FILE may be - for standard output)")
     out.add_argument(
         "--csg",
@@ -190,6 +203,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     for writer in WRITERS.values():
         out.add_argument(f"--{writer.name}", metavar="FILE", action=_Once, help=writer.help)
+
+
+def _add_run_options(parser: argparse.ArgumentParser) -> None:
+    """How the run goes: the trace, warnings as errors, the input limit, the version."""
     parser.add_argument(
         "--trace",
         action="store_true",
@@ -204,7 +221,6 @@ def build_parser() -> argparse.ArgumentParser:
         help="read models of at most MB megabytes (default: %(default)s)",
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
-    return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -282,33 +298,14 @@ def _check_usage(parser: argparse.ArgumentParser, args: argparse.Namespace) -> N
 
 
 def _run(args: argparse.Namespace) -> int:
-    axis = axis_index(args.axis)
     if is_mesh_file(args.model):
-        from reeb_scad.mesh.files import load_mesh
-
-        read_warnings: list[Diagnostic] = []
-        with _stage("reading the mesh"):
-            mesh = load_mesh(args.model, read_warnings)
-        if not _report(read_warnings + _mesh_warnings(mesh, args.model), args.strict):
-            return 1
-        with _stage("computing the Reeb graph of the mesh"):
-            result = methods.run(mesh, axis, args.domain, args.method, raw=args.raw)
-        graph = result.arrays()
-        size = f"{len(mesh.triangles)} triangles"
-        return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
+        return _run_mesh_file(args)
     parser_module.MAX_INPUT = args.max_input * 2**20  # for included files too
     with _stage("reading the model"):
         text, name = _source(args.model, parser_module.MAX_INPUT)
     options = {"defines": args.defines, "on_echo": _echo}
     if args.csg is not None and not any(getattr(args, name) is not None for name in WRITERS):
-        with _stage("evaluating the program"):
-            evaluation = api.parse_tree(text, name, **options)
-        if not _report(evaluation.warnings, args.strict):
-            return 1
-        write_outputs(
-            [(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer, inputs=(name,)
-        )
-        return 0
+        return _write_csg_only(args, text, name, options)
     with _stage("evaluating the program"):
         model = api.parse(text, name, **options)
     del text
@@ -318,21 +315,59 @@ def _run(args: argparse.Namespace) -> int:
     if not _report(model.warnings, args.strict):
         return 1
     if args.compare:
-        from reeb_scad.compare import compare, format_comparison
+        return _run_compare(args, model)
+    return _run_model(args, model, meshed)
 
-        with _stage("running every method"):
-            comparison = compare(model, axis)
-        if not _report(methods.contact_warnings(model, axis), args.strict):
-            return 1
-        if model.curved is not None:
-            from reeb_scad.mesh.meshing import mesh_model
 
-            size = f"{len(mesh_model(model).mesh.triangles)} triangles (not boxes)"
-        else:
-            size = f"{len(model)} boxes"
-        title = f"{args.model}: {size}; Reeb graphs of {args.axis}"
-        sys.stdout.write(format_comparison(comparison, title))
-        return 0 if comparison.ok else 1
+def _run_mesh_file(args: argparse.Namespace) -> int:
+    """A mesh file (.off .stl .obj .ply): read, checked, and its graph written."""
+    from reeb_scad.mesh.files import load_mesh
+
+    read_warnings: list[Diagnostic] = []
+    with _stage("reading the mesh"):
+        mesh = load_mesh(args.model, read_warnings)
+    if not _report(read_warnings + _mesh_warnings(mesh, args.model), args.strict):
+        return 1
+    with _stage("computing the Reeb graph of the mesh"):
+        result = methods.run(mesh, axis_index(args.axis), args.domain, args.method, raw=args.raw)
+    graph = result.arrays()
+    size = f"{len(mesh.triangles)} triangles"
+    return _write(args, graph, size, lambda: _picture(args, graph, mesh=mesh))
+
+
+def _write_csg_only(args: argparse.Namespace, text: str, name: str, options: dict) -> int:
+    """``--csg`` alone: the evaluated tree is written and no graph is computed."""
+    with _stage("evaluating the program"):
+        evaluation = api.parse_tree(text, name, **options)
+    if not _report(evaluation.warnings, args.strict):
+        return 1
+    write_outputs([(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer, inputs=(name,))
+    return 0
+
+
+def _run_compare(args: argparse.Namespace, model: Model) -> int:
+    """``--compare``: every method that applies, as a table; status 1 when they disagree."""
+    from reeb_scad.compare import compare, format_comparison
+
+    axis = axis_index(args.axis)
+    with _stage("running every method"):
+        comparison = compare(model, axis)
+    if not _report(methods.contact_warnings(model, axis), args.strict):
+        return 1
+    if model.curved is not None:
+        from reeb_scad.mesh.meshing import mesh_model
+
+        size = f"{len(mesh_model(model).mesh.triangles)} triangles (not boxes)"
+    else:
+        size = f"{len(model)} boxes"
+    title = f"{args.model}: {size}; Reeb graphs of {args.axis}"
+    sys.stdout.write(format_comparison(comparison, title))
+    return 0 if comparison.ok else 1
+
+
+def _run_model(args: argparse.Namespace, model: Model, meshed: bool) -> int:
+    """One method on an evaluated program, its graph written (and its trace printed)."""
+    axis = axis_index(args.axis)
     if args.method == "naive" and len(model) > NAIVE_WARN:
         print(
             f"{args.model}: note: --method naive is the paper's Algorithm 1, O(n^3): "
