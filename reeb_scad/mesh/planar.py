@@ -32,10 +32,22 @@ def fragments_of(node: Node, r: float) -> int:
 
 def cross_section(mesher, node: Node):
     """The node's 2D geometry as a CrossSection (``None`` where OpenSCAD has none)."""
-    from manifold3d import CrossSection, OpType
-
     if node.modifier == "%":
         return None
+    if node.name in _PRIMITIVES:
+        return _primitive(mesher, node)
+    if node.name in ("projection", "multmatrix"):
+        return _from_one(mesher, node)
+    return _combined(mesher, node)
+
+
+_PRIMITIVES = ("square", "circle", "polygon", "text", "import")
+
+
+def _primitive(mesher, node: Node):
+    """A shape of its own: a square, circle, polygon, text or 2D file."""
+    from manifold3d import CrossSection
+
     name = node.name
     if name == "square":
         size = [to_float(s) for s in node.param("size")]
@@ -53,15 +65,20 @@ def cross_section(mesher, node: Node):
         from reeb_scad.mesh.text import text_outline
 
         return fixed_point(text_outline(node))
-    if name == "import":  # the 2D files: DXF and SVG
-        suffix = str(node.param("file")).rsplit(".", 1)[-1].lower()
-        if suffix == "dxf":
-            return _dxf(mesher, node)
-        if suffix == "svg":
-            from reeb_scad.mesh.svg import svg_shape
+    # import(): the 2D files, DXF and SVG
+    suffix = str(node.param("file")).rsplit(".", 1)[-1].lower()
+    if suffix == "dxf":
+        return _dxf(mesher, node)
+    if suffix == "svg":
+        from reeb_scad.mesh.svg import svg_shape
 
-            return svg_shape(node, mesher._warn)
-        raise UnsupportedError(f"import() of .{suffix} files is not supported", node.pos)
+        return svg_shape(node, mesher._warn)
+    raise UnsupportedError(f"import() of .{suffix} files is not supported", node.pos)
+
+
+def _from_one(mesher, node: Node):
+    """A projection of the node's 3D children, or its 2D children transformed."""
+    name = node.name
     if name == "projection":
         solid = mesher.united(node, 3)
         if solid is None:
@@ -69,13 +86,20 @@ def cross_section(mesher, node: Node):
         if node.param("cut"):
             return solid.slice(0.0).simplify(1e-9)  # not where a cut crossed a split face
         return fixed_point(solid.project().simplify(1e-9))
-    if name == "multmatrix":
-        inner = mesher.united(node, 2)
-        m = node.param("m")
-        affine = np.array([[to_float(m[i][j]) for j in (0, 1, 3)] for i in (0, 1)])
-        if inner is None or not np.isfinite(affine).all() or np.linalg.det(affine[:, :2]) == 0:
-            return None
-        return inner.transform(affine)
+    # multmatrix(): its xy part
+    inner = mesher.united(node, 2)
+    m = node.param("m")
+    affine = np.array([[to_float(m[i][j]) for j in (0, 1, 3)] for i in (0, 1)])
+    if inner is None or not np.isfinite(affine).all() or np.linalg.det(affine[:, :2]) == 0:
+        return None
+    return inner.transform(affine)
+
+
+def _combined(mesher, node: Node):
+    """The node's 2D children combined: a union, boolean, hull, sum, offset or resize."""
+    from manifold3d import CrossSection, OpType
+
+    name = node.name
     if name in UNIONS:
         return mesher.united(node, 2)
     parts = mesher.parts(node, 2)
