@@ -422,172 +422,225 @@ def _is_open(path) -> bool:
     return ((x1 - x2) ** 2 + (y1 - y2) ** 2 + 0.0) ** 0.5 > 0.1
 
 
-def _path(shape: Shape, data: str, warn) -> None:  # noqa: C901 -- OpenSCAD's one state machine
+def _path(shape: Shape, data: str, warn) -> None:
     """The paths of a ``d`` attribute, token by token as OpenSCAD's ``path::set_attrs``."""
-    tokens = [part for token in _PATH_TOKEN.findall(data) for part in _split_dots(token)]
-    paths: list[list[tuple[float, float]]] = [[]]
-    x = y = xx = yy = rx = ry = cx1 = cy1 = cx2 = cy2 = angle = 0.0
-    large = sweep = last_cubic = last_quadratic = negate = closed = False
-    cmd, point, exp = " ", 0, ""
-    flat_arcs = 0
-    for v in tokens:
-        p = 0.0
-        if len(v) == 1 and v in _COMMANDS:
-            if v == "-":
-                negate = True
-                continue
-            point, cmd = -1, v
-        else:
-            if v.endswith("e"):
-                exp = "-" + v if negate else v
-                negate = False
-                continue
-            if not exp:
-                p = parse_double(v)
-                p = -p if negate else p
-            else:
-                p = parse_double(exp + ("-" if negate else "") + v)
-                exp = ""
-            negate = False
-        relative = cmd.islower()
-        c = cmd.lower()
-        if c == "a":
-            if point == 0:
-                rx = abs(p)
-            elif point == 1:
-                ry = abs(p)
-            elif point == 2:
-                angle = p
-            elif point == 3:
-                large = p > 0.5
-            elif point == 4:
-                sweep = p > 0.5
-            elif point == 5:
-                xx = x + p if relative else p
-            elif point == 6:
-                yy = y + p if relative else p
-                if rx == 0 or ry == 0:  # OpenSCAD computes no number here; SVG draws a line
-                    flat_arcs += 1
-                    paths[-1].append((xx, yy))
-                else:
-                    _arc(paths[-1], x, y, rx, ry, xx, yy, angle, large, sweep)
-                x, y, point = xx, yy, -1
-                last_cubic = last_quadratic = False
-        elif c == "l":
-            if point == 0:
-                xx = x + p if relative else p
-            elif point == 1:
-                yy = y + p if relative else p
-                paths[-1].append((xx, yy))
-                x, y, point = xx, yy, -1
-                last_cubic = last_quadratic = False
-        elif c == "c":
-            if point == 0:
-                cx1 = p
-            elif point == 1:
-                cy1 = p
-            elif point == 2:
-                cx2 = p
-            elif point == 3:
-                cy2 = p
-            elif point == 4:
-                xx = x + p if relative else p
-            elif point == 5:
-                yy = y + p if relative else p
-                if relative:
-                    cx1, cy1, cx2, cy2 = x + cx1, y + cy1, x + cx2, y + cy2
-                _cubic(paths[-1], x, y, cx1, cy1, cx2, cy2, xx, yy)
-                x, y, point = xx, yy, -1
-                last_cubic, last_quadratic = True, False
-        elif c == "s":
-            if point == 0:
-                if last_cubic:
-                    cx1, cy1 = x + (x - cx2), y + (y - cy2)
-                else:
-                    cx1, cy1 = x, y
-                cx2 = p
-            elif point == 1:
-                cy2 = p
-            elif point == 2:
-                xx = x + p if relative else p
-            elif point == 3:
-                yy = y + p if relative else p
-                if relative:
-                    cx2, cy2 = x + cx2, y + cy2
-                _cubic(paths[-1], x, y, cx1, cy1, cx2, cy2, xx, yy)
-                x, y, point = xx, yy, -1
-                last_cubic, last_quadratic = True, False
-        elif c == "q":
-            if point == 0:
-                cx1 = p
-            elif point == 1:
-                cy1 = p
-            elif point == 2:
-                xx = x + p if relative else p
-            elif point == 3:
-                yy = y + p if relative else p
-                if relative:
-                    cx1, cy1 = x + cx1, y + cy1
-                _quadratic(paths[-1], x, y, cx1, cy1, xx, yy)
-                x, y, point = xx, yy, -1
-                last_cubic, last_quadratic = False, True
-        elif c == "t":
-            if point == 0:
-                if last_quadratic:
-                    cx1, cy1 = x + (x - cx1), y + (y - cy1)
-                else:
-                    cx1, cy1 = x, y
-                xx = x + p if relative else p
-            elif point == 1:
-                yy = y + p if relative else p
-                _quadratic(paths[-1], x, y, cx1, cy1, xx, yy)
-                x, y, point = xx, yy, -1
-                last_cubic, last_quadratic = False, True
-        elif c == "m":
-            if point == 0:
-                xx = x + p if relative else p
-            elif point == 1:
-                yy = y + p if relative else p
-                cmd = "l" if relative else "L"
-                if paths[-1]:
-                    if _is_open(paths[-1]):
-                        shape.stroke(paths.pop())
-                    paths.append([])
-                paths[-1].append((xx, yy))
-                x, y, point = xx, yy, -1
-                last_cubic = last_quadratic = False
-        elif c == "v":
-            if point == 0:
-                y = y + p if relative else p
-                paths[-1].append((x, y))
-                point = -1
-                last_cubic = last_quadratic = False
-        elif c == "h":
-            if point == 0:
-                x = x + p if relative else p
-                paths[-1].append((x, y))
-                point = -1
-                last_cubic = last_quadratic = False
-        elif c == "z":
-            if paths[-1]:
-                first = paths[-1][0]
-                paths[-1].append(first)
-                x, y = first
-            paths.append([])
-            closed = True
-            last_cubic = last_quadratic = False
-        point += 1
+    reader = _PathReader(shape)
+    reader.read(data)
+    paths = reader.paths
     while paths and not paths[-1]:
         paths.pop()
-    if flat_arcs:
-        warn(f"{flat_arcs} SVG arc(s) with a radius of 0 drawn as straight lines, as SVG "
-             "draws them (OpenSCAD 2021.01 computes no points for them)")  # fmt: skip
-    if not closed and paths and _is_open(paths[-1]):
-        last = paths.pop()
-        shape.paths += paths
-        shape.stroke(last)
-        return
+    if reader.flat_arcs:
+        warn(f"{reader.flat_arcs} SVG arc(s) with a radius of 0 drawn as straight lines, as "
+             "SVG draws them (OpenSCAD 2021.01 computes no points for them)")  # fmt: skip
+    last = paths.pop() if not reader.closed and paths and _is_open(paths[-1]) else None
     shape.paths += paths
+    if last is not None:  # an open path at the end is stroked, after the closed ones
+        shape.stroke(last)
+
+
+class _PathReader:
+    """OpenSCAD's path parser: one state machine over the tokens of ``d``.
+
+    A command letter sets the command and its parameter count back to 0;
+    each number is the command's next parameter (``point``), and the last
+    one draws the segment from the current point (``x``, ``y``).  A ``-``
+    token negates the next number; a number ending in ``e`` waits for its
+    exponent in the next tokens (see :func:`_split_dots`).  Each command's
+    step is a method named after its letter (:data:`_PathReader.STEPS`).  An
+    open subpath ended by the next ``M`` is stroked then, into ``shape``.
+    """
+
+    STEPS: dict = {}
+
+    def __init__(self, shape: Shape) -> None:
+        self.shape = shape
+        self.paths: list[list[tuple[float, float]]] = [[]]
+        self.x = self.y = self.xx = self.yy = self.rx = self.ry = 0.0
+        self.cx1 = self.cy1 = self.cx2 = self.cy2 = self.angle = 0.0
+        self.large = self.sweep = self.last_cubic = self.last_quadratic = False
+        self.closed = False
+        self.cmd, self.point = " ", 0
+        self.flat_arcs = 0
+
+    def read(self, data: str) -> None:
+        negate, exp = False, ""
+        for v in (part for token in _PATH_TOKEN.findall(data) for part in _split_dots(token)):
+            p = 0.0
+            if len(v) == 1 and v in _COMMANDS:
+                if v == "-":
+                    negate = True
+                    continue
+                self.point, self.cmd = -1, v
+            else:
+                if v.endswith("e"):
+                    exp = "-" + v if negate else v
+                    negate = False
+                    continue
+                if not exp:
+                    p = parse_double(v)
+                    p = -p if negate else p
+                else:
+                    p = parse_double(exp + ("-" if negate else "") + v)
+                    exp = ""
+                negate = False
+            step = self.STEPS.get(self.cmd.lower())
+            if step is not None:
+                step(self, p, self.cmd.islower())
+            self.point += 1
+
+    def _to(self, xx: float, yy: float, cubic: bool = False, quadratic: bool = False) -> None:
+        """The segment ends at (xx, yy): the next one starts there."""
+        self.x, self.y, self.point = xx, yy, -1
+        self.last_cubic, self.last_quadratic = cubic, quadratic
+
+    def _end_x(self, p: float, relative: bool) -> None:
+        self.xx = self.x + p if relative else p
+
+    def _end_y(self, p: float, relative: bool) -> None:
+        self.yy = self.y + p if relative else p
+
+    def _a(self, p: float, relative: bool) -> None:
+        point = self.point
+        if point == 0:
+            self.rx = abs(p)
+        elif point == 1:
+            self.ry = abs(p)
+        elif point == 2:
+            self.angle = p
+        elif point == 3:
+            self.large = p > 0.5
+        elif point == 4:
+            self.sweep = p > 0.5
+        elif point == 5:
+            self._end_x(p, relative)
+        elif point == 6:
+            self._end_y(p, relative)
+            if self.rx == 0 or self.ry == 0:  # OpenSCAD computes no number here; SVG draws a line
+                self.flat_arcs += 1
+                self.paths[-1].append((self.xx, self.yy))
+            else:
+                _arc(self.paths[-1], self.x, self.y, self.rx, self.ry, self.xx, self.yy,
+                     self.angle, self.large, self.sweep)  # fmt: skip
+            self._to(self.xx, self.yy)
+
+    def _l(self, p: float, relative: bool) -> None:
+        if self.point == 0:
+            self._end_x(p, relative)
+        elif self.point == 1:
+            self._end_y(p, relative)
+            self.paths[-1].append((self.xx, self.yy))
+            self._to(self.xx, self.yy)
+
+    def _c(self, p: float, relative: bool) -> None:
+        point = self.point
+        if point == 0:
+            self.cx1 = p
+        elif point == 1:
+            self.cy1 = p
+        elif point == 2:
+            self.cx2 = p
+        elif point == 3:
+            self.cy2 = p
+        elif point == 4:
+            self._end_x(p, relative)
+        elif point == 5:
+            self._end_y(p, relative)
+            x, y = self.x, self.y
+            if relative:
+                self.cx1, self.cy1 = x + self.cx1, y + self.cy1
+                self.cx2, self.cy2 = x + self.cx2, y + self.cy2
+            _cubic(self.paths[-1], x, y, self.cx1, self.cy1, self.cx2, self.cy2, self.xx, self.yy)
+            self._to(self.xx, self.yy, cubic=True)
+
+    def _s(self, p: float, relative: bool) -> None:
+        point, x, y = self.point, self.x, self.y
+        if point == 0:
+            if self.last_cubic:
+                self.cx1, self.cy1 = x + (x - self.cx2), y + (y - self.cy2)
+            else:
+                self.cx1, self.cy1 = x, y
+            self.cx2 = p
+        elif point == 1:
+            self.cy2 = p
+        elif point == 2:
+            self._end_x(p, relative)
+        elif point == 3:
+            self._end_y(p, relative)
+            if relative:
+                self.cx2, self.cy2 = x + self.cx2, y + self.cy2
+            _cubic(self.paths[-1], x, y, self.cx1, self.cy1, self.cx2, self.cy2, self.xx, self.yy)
+            self._to(self.xx, self.yy, cubic=True)
+
+    def _q(self, p: float, relative: bool) -> None:
+        point = self.point
+        if point == 0:
+            self.cx1 = p
+        elif point == 1:
+            self.cy1 = p
+        elif point == 2:
+            self._end_x(p, relative)
+        elif point == 3:
+            self._end_y(p, relative)
+            if relative:
+                self.cx1, self.cy1 = self.x + self.cx1, self.y + self.cy1
+            _quadratic(self.paths[-1], self.x, self.y, self.cx1, self.cy1, self.xx, self.yy)
+            self._to(self.xx, self.yy, quadratic=True)
+
+    def _t(self, p: float, relative: bool) -> None:
+        x, y = self.x, self.y
+        if self.point == 0:
+            if self.last_quadratic:
+                self.cx1, self.cy1 = x + (x - self.cx1), y + (y - self.cy1)
+            else:
+                self.cx1, self.cy1 = x, y
+            self._end_x(p, relative)
+        elif self.point == 1:
+            self._end_y(p, relative)
+            _quadratic(self.paths[-1], x, y, self.cx1, self.cy1, self.xx, self.yy)
+            self._to(self.xx, self.yy, quadratic=True)
+
+    def _m(self, p: float, relative: bool) -> None:
+        if self.point == 0:
+            self._end_x(p, relative)
+        elif self.point == 1:
+            self._end_y(p, relative)
+            self.cmd = "l" if relative else "L"  # further pairs are lines
+            paths = self.paths
+            if paths[-1]:
+                if _is_open(paths[-1]):
+                    self.shape.stroke(paths.pop())
+                paths.append([])
+            paths[-1].append((self.xx, self.yy))
+            self._to(self.xx, self.yy)
+
+    def _v(self, p: float, relative: bool) -> None:
+        if self.point == 0:
+            self.y = self.y + p if relative else p
+            self.paths[-1].append((self.x, self.y))
+            self._to(self.x, self.y)
+
+    def _h(self, p: float, relative: bool) -> None:
+        if self.point == 0:
+            self.x = self.x + p if relative else p
+            self.paths[-1].append((self.x, self.y))
+            self._to(self.x, self.y)
+
+    def _z(self, p: float, relative: bool) -> None:
+        paths = self.paths
+        if paths[-1]:
+            first = paths[-1][0]
+            paths[-1].append(first)
+            self.x, self.y = first
+        paths.append([])
+        self.closed = True
+        self.last_cubic = self.last_quadratic = False
+
+
+_PathReader.STEPS = {
+    "a": _PathReader._a, "c": _PathReader._c, "h": _PathReader._h, "l": _PathReader._l,
+    "m": _PathReader._m, "q": _PathReader._q, "s": _PathReader._s, "t": _PathReader._t,
+    "v": _PathReader._v, "z": _PathReader._z,
+}  # fmt: skip
 
 
 # -- the document ---------------------------------------------------------------------------
