@@ -441,16 +441,14 @@ def _path(shape: Shape, data: str, warn) -> None:
 class _PathReader:
     """OpenSCAD's path parser: one state machine over the tokens of ``d``.
 
-    A command letter sets the command and its parameter count back to 0;
-    each number is the command's next parameter (``point``), and the last
-    one draws the segment from the current point (``x``, ``y``).  A ``-``
-    token negates the next number; a number ending in ``e`` waits for its
-    exponent in the next tokens (see :func:`_split_dots`).  Each command's
-    step is a method named after its letter (:data:`_PathReader.STEPS`).  An
-    open subpath ended by the next ``M`` is stroked then, into ``shape``.
+    A command letter sets the command and its parameter count (``point``)
+    back; each number fills the command's next slot (:data:`_SLOTS`), and the
+    last slot draws the segment from the current point (``x``, ``y``) to
+    (``xx``, ``yy``).  A ``-`` token negates the next number; a number ending
+    in ``e`` waits for its exponent in the next tokens (see
+    :func:`_split_dots`).  An open subpath ended by the next ``M`` is stroked
+    then, into ``shape``.
     """
-
-    STEPS: dict = {}
 
     def __init__(self, shape: Shape) -> None:
         self.shape = shape
@@ -483,149 +481,78 @@ class _PathReader:
                     p = parse_double(exp + ("-" if negate else "") + v)
                     exp = ""
                 negate = False
-            step = self.STEPS.get(self.cmd.lower())
-            if step is not None:
-                step(self, p, self.cmd.islower())
+            self._step(p)
             self.point += 1
 
-    def _to(self, xx: float, yy: float, cubic: bool = False, quadratic: bool = False) -> None:
-        """The segment ends at (xx, yy): the next one starts there."""
+    def _step(self, p: float) -> None:
+        """The number ``p`` as the current command's next parameter (``z``: any token)."""
+        c, relative = self.cmd.lower(), self.cmd.islower()
+        if c == "z":
+            self._close()
+            return
+        slots = _SLOTS.get(c, ())
+        if not 0 <= self.point < len(slots):
+            return
+        x, y = self.x, self.y
+        if self.point == 0 and c == "s":  # the first control point mirrors the last one
+            self.cx1, self.cy1 = (
+                (x + (x - self.cx2), y + (y - self.cy2)) if self.last_cubic else (x, y)
+            )
+        elif self.point == 0 and c == "t":
+            self.cx1, self.cy1 = (
+                (x + (x - self.cx1), y + (y - self.cy1)) if self.last_quadratic else (x, y)
+            )
+        name = slots[self.point]
+        if name in ("rx", "ry"):
+            p = abs(p)
+        elif name in ("large", "sweep"):
+            p = p > 0.5
+        elif relative and name == "xx":  # control points are moved when drawn, as OpenSCAD
+            p = x + p
+        elif relative and name == "yy":
+            p = y + p
+        setattr(self, name, p)
+        if self.point == len(slots) - 1:
+            self._draw(c, relative)
+
+    def _draw(self, c: str, relative: bool) -> None:
+        """The segment of command ``c``, its parameters all read."""
+        x, y, xx, yy, path = self.x, self.y, self.xx, self.yy, self.paths[-1]
+        cubic = quadratic = False
+        if c == "h":
+            xx, yy = xx, y
+        elif c == "v":
+            xx, yy = x, yy
+        if c == "m":
+            self.cmd = "l" if relative else "L"  # further pairs are lines
+            if path:
+                if _is_open(path):
+                    self.shape.stroke(self.paths.pop())
+                self.paths.append([])
+            self.paths[-1].append((xx, yy))
+        elif c in "lhv":
+            path.append((xx, yy))
+        elif c in "cs":
+            if relative and c == "c":
+                self.cx1, self.cy1 = x + self.cx1, y + self.cy1
+            if relative:
+                self.cx2, self.cy2 = x + self.cx2, y + self.cy2
+            _cubic(path, x, y, self.cx1, self.cy1, self.cx2, self.cy2, xx, yy)
+            cubic = True
+        elif c in "qt":
+            if relative and c == "q":
+                self.cx1, self.cy1 = x + self.cx1, y + self.cy1
+            _quadratic(path, x, y, self.cx1, self.cy1, xx, yy)
+            quadratic = True
+        elif self.rx == 0 or self.ry == 0:  # an arc; OpenSCAD computes no number, SVG a line
+            self.flat_arcs += 1
+            path.append((xx, yy))
+        else:
+            _arc(path, x, y, self.rx, self.ry, xx, yy, self.angle, self.large, self.sweep)
         self.x, self.y, self.point = xx, yy, -1
         self.last_cubic, self.last_quadratic = cubic, quadratic
 
-    def _end_x(self, p: float, relative: bool) -> None:
-        self.xx = self.x + p if relative else p
-
-    def _end_y(self, p: float, relative: bool) -> None:
-        self.yy = self.y + p if relative else p
-
-    def _a(self, p: float, relative: bool) -> None:
-        point = self.point
-        if point == 0:
-            self.rx = abs(p)
-        elif point == 1:
-            self.ry = abs(p)
-        elif point == 2:
-            self.angle = p
-        elif point == 3:
-            self.large = p > 0.5
-        elif point == 4:
-            self.sweep = p > 0.5
-        elif point == 5:
-            self._end_x(p, relative)
-        elif point == 6:
-            self._end_y(p, relative)
-            if self.rx == 0 or self.ry == 0:  # OpenSCAD computes no number here; SVG draws a line
-                self.flat_arcs += 1
-                self.paths[-1].append((self.xx, self.yy))
-            else:
-                _arc(self.paths[-1], self.x, self.y, self.rx, self.ry, self.xx, self.yy,
-                     self.angle, self.large, self.sweep)  # fmt: skip
-            self._to(self.xx, self.yy)
-
-    def _l(self, p: float, relative: bool) -> None:
-        if self.point == 0:
-            self._end_x(p, relative)
-        elif self.point == 1:
-            self._end_y(p, relative)
-            self.paths[-1].append((self.xx, self.yy))
-            self._to(self.xx, self.yy)
-
-    def _c(self, p: float, relative: bool) -> None:
-        point = self.point
-        if point == 0:
-            self.cx1 = p
-        elif point == 1:
-            self.cy1 = p
-        elif point == 2:
-            self.cx2 = p
-        elif point == 3:
-            self.cy2 = p
-        elif point == 4:
-            self._end_x(p, relative)
-        elif point == 5:
-            self._end_y(p, relative)
-            x, y = self.x, self.y
-            if relative:
-                self.cx1, self.cy1 = x + self.cx1, y + self.cy1
-                self.cx2, self.cy2 = x + self.cx2, y + self.cy2
-            _cubic(self.paths[-1], x, y, self.cx1, self.cy1, self.cx2, self.cy2, self.xx, self.yy)
-            self._to(self.xx, self.yy, cubic=True)
-
-    def _s(self, p: float, relative: bool) -> None:
-        point, x, y = self.point, self.x, self.y
-        if point == 0:
-            if self.last_cubic:
-                self.cx1, self.cy1 = x + (x - self.cx2), y + (y - self.cy2)
-            else:
-                self.cx1, self.cy1 = x, y
-            self.cx2 = p
-        elif point == 1:
-            self.cy2 = p
-        elif point == 2:
-            self._end_x(p, relative)
-        elif point == 3:
-            self._end_y(p, relative)
-            if relative:
-                self.cx2, self.cy2 = x + self.cx2, y + self.cy2
-            _cubic(self.paths[-1], x, y, self.cx1, self.cy1, self.cx2, self.cy2, self.xx, self.yy)
-            self._to(self.xx, self.yy, cubic=True)
-
-    def _q(self, p: float, relative: bool) -> None:
-        point = self.point
-        if point == 0:
-            self.cx1 = p
-        elif point == 1:
-            self.cy1 = p
-        elif point == 2:
-            self._end_x(p, relative)
-        elif point == 3:
-            self._end_y(p, relative)
-            if relative:
-                self.cx1, self.cy1 = self.x + self.cx1, self.y + self.cy1
-            _quadratic(self.paths[-1], self.x, self.y, self.cx1, self.cy1, self.xx, self.yy)
-            self._to(self.xx, self.yy, quadratic=True)
-
-    def _t(self, p: float, relative: bool) -> None:
-        x, y = self.x, self.y
-        if self.point == 0:
-            if self.last_quadratic:
-                self.cx1, self.cy1 = x + (x - self.cx1), y + (y - self.cy1)
-            else:
-                self.cx1, self.cy1 = x, y
-            self._end_x(p, relative)
-        elif self.point == 1:
-            self._end_y(p, relative)
-            _quadratic(self.paths[-1], x, y, self.cx1, self.cy1, self.xx, self.yy)
-            self._to(self.xx, self.yy, quadratic=True)
-
-    def _m(self, p: float, relative: bool) -> None:
-        if self.point == 0:
-            self._end_x(p, relative)
-        elif self.point == 1:
-            self._end_y(p, relative)
-            self.cmd = "l" if relative else "L"  # further pairs are lines
-            paths = self.paths
-            if paths[-1]:
-                if _is_open(paths[-1]):
-                    self.shape.stroke(paths.pop())
-                paths.append([])
-            paths[-1].append((self.xx, self.yy))
-            self._to(self.xx, self.yy)
-
-    def _v(self, p: float, relative: bool) -> None:
-        if self.point == 0:
-            self.y = self.y + p if relative else p
-            self.paths[-1].append((self.x, self.y))
-            self._to(self.x, self.y)
-
-    def _h(self, p: float, relative: bool) -> None:
-        if self.point == 0:
-            self.x = self.x + p if relative else p
-            self.paths[-1].append((self.x, self.y))
-            self._to(self.x, self.y)
-
-    def _z(self, p: float, relative: bool) -> None:
+    def _close(self) -> None:
         paths = self.paths
         if paths[-1]:
             first = paths[-1][0]
@@ -636,11 +563,19 @@ class _PathReader:
         self.last_cubic = self.last_quadratic = False
 
 
-_PathReader.STEPS = {
-    "a": _PathReader._a, "c": _PathReader._c, "h": _PathReader._h, "l": _PathReader._l,
-    "m": _PathReader._m, "q": _PathReader._q, "s": _PathReader._s, "t": _PathReader._t,
-    "v": _PathReader._v, "z": _PathReader._z,
-}  # fmt: skip
+#: Each path command's parameters, in order: control points, the end point
+#: (xx, yy), an arc's radii, rotation and flags.  The last one draws.
+_SLOTS = {
+    "m": ("xx", "yy"),
+    "l": ("xx", "yy"),
+    "h": ("xx",),
+    "v": ("yy",),
+    "c": ("cx1", "cy1", "cx2", "cy2", "xx", "yy"),
+    "s": ("cx2", "cy2", "xx", "yy"),
+    "q": ("cx1", "cy1", "xx", "yy"),
+    "t": ("xx", "yy"),
+    "a": ("rx", "ry", "angle", "large", "sweep", "xx", "yy"),
+}
 
 
 # -- the document ---------------------------------------------------------------------------
