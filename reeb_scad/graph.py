@@ -128,6 +128,10 @@ class ArrayGraph:
             )
         ]
 
+    def node_columns(self) -> tuple[list[float], list[str], list[int], list[int], list]:
+        """Heights, kinds, arcs below, arcs above and points of the nodes, as lists."""
+        return self._heights, self._kinds, self._down, self._up, self._points
+
     def nodes(self, data: bool | str = False):
         """Node numbers; with ``data=True`` (node, attributes), with a name (node, value)."""
         if data is False:

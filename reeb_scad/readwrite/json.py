@@ -46,7 +46,7 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     }
     <BLANKLINE>
     """
-    data = node_link_data(graph)
+    data = _array_node_link_data(graph) or node_link_data(graph)
     encode = json.JSONEncoder(separators=(", ", ": ")).encode
     out = ["{\n", ' "directed": ', encode(data["directed"]), ",\n"]
     out += [' "multigraph": ', encode(data["multigraph"]), ",\n", ' "graph": {']
@@ -61,6 +61,9 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     for name, end in (("nodes", ","), ("edges", "\n")):
         items = data[name]
         out += ["\n", f' "{name}": [']
+        if isinstance(items, _Encoded):
+            out += ["\n  ", items, "\n ]", end] if items else ["]", end]
+            continue
         out += ["\n", *_one_per_line(items, encode, "  "), "\n ]", end] if items else ["]", end]
     out.append("}\n")
     # Joined once: for 10^6 warnings each copy of the text is 400 MB.
@@ -82,6 +85,43 @@ def node_link_data(graph) -> dict:
         "graph": graph.graph,
         "nodes": [{**d, "id": n} for n, d in graph.nodes(data=True)],
         "edges": edges,
+    }
+
+
+class _Encoded(str):
+    """Nodes or edges already encoded: one line each, joined."""
+
+
+_NODE = '{"height": %r, "kind": "%s", "down": %d, "up": %d, "x": %r, "y": %r, "z": %r, "id": %d}'
+_EDGE = '{"source": %d, "target": %d, "key": %d}'
+
+
+def _array_node_link_data(graph) -> dict | None:
+    """:func:`node_link_data` of an :class:`~reeb_scad.graph.ArrayGraph`, its nodes
+    and edges encoded from the columns by one format each, byte for byte as the
+    encoder writes them (in a third of the time); ``None`` for any other graph,
+    and where a coordinate is not finite (the encoder writes ``NaN`` and
+    ``Infinity`` where ``%r`` writes ``nan`` and ``inf``)."""
+    from reeb_scad.graph import ArrayGraph
+
+    if type(graph) is not ArrayGraph:
+        return None
+    heights, kinds, down, up, points = graph.node_columns()
+    nodes = ",\n  ".join(
+        [
+            _NODE % (h, k, d, u, p[0], p[1], p[2], n)
+            for n, (h, k, d, u, p) in enumerate(zip(heights, kinds, down, up, points))
+        ]
+    )
+    if "inf" in nodes or "nan" in nodes:  # no key or kind holds either
+        return None
+    edges = ",\n  ".join([_EDGE % edge for edge in graph.edges(keys=True)])
+    return {
+        "directed": True,
+        "multigraph": True,
+        "graph": graph.graph,
+        "nodes": _Encoded(nodes),
+        "edges": _Encoded(edges),
     }
 
 

@@ -5,8 +5,11 @@ import re
 
 import networkx as nx
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import reeb_scad
+from reeb_scad.graph import RawGraph, build_arrays
 from reeb_scad.readwrite import to_dot, to_graphml, to_json
 from reeb_scad.readwrite.json import from_json
 
@@ -46,6 +49,34 @@ def test_json_keeps_any_attribute_one_item_per_line(strings):
     assert list(back.edges(data=True)) == list(g.edges(data=True))
     nodes = text.split('"nodes": [\n', 1)[1].split("\n ]", 1)[0].split("\n")
     assert len(nodes) == 2 and nodes[1] == '  {"kind": "max", "id": 1}'
+
+
+@settings(max_examples=60)
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(allow_nan=True, allow_infinity=True, width=64),
+            st.sampled_from([0.0, -0.0, 0.5, 1e-300, 1e300, 1 / 3, -2.5]),
+        ),
+        min_size=1,
+        max_size=12,
+    ),
+    st.data(),
+)
+def test_json_of_array_graphs_is_the_encoders_byte_for_byte(values, data):
+    """Array graphs are written by a format per node and edge: the same bytes as the
+    JSON encoder writes for the same graph held by networkx (with -0.0, tiny and
+    huge numbers, and the encoder's own NaN and Infinity where they occur)."""
+    heights = [v for v, _ in values]
+    points = [(w, v, -w) for v, w in values]
+    count = len(values)
+    arcs = data.draw(
+        st.lists(st.tuples(st.integers(0, count - 1), st.integers(0, count - 1)), max_size=20)
+    )
+    raw = RawGraph(heights, points, arcs)
+    arrays = build_arrays(raw, axis="z", domain="solid", method="sweep", keep_regular=True)
+    arrays.graph["warnings"] = ["a", 'b", "c']
+    assert to_json(arrays) == to_json(arrays.to_networkx())
 
 
 def test_graphml_round_trip(graph):
