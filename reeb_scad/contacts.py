@@ -36,6 +36,8 @@ MAX_CONTACTS = 100_000_000
 _SLAB_ENTRIES = 1 << 17
 # Boxes whose extents choose the grid cell (a strided sample of larger models).
 _CELL_SAMPLE = 1 << 14
+# The largest boxes, counted besides the sample when choosing the cell.
+_LARGEST = 64
 
 
 class Contacts(NamedTuple):
@@ -201,22 +203,56 @@ def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray
     """The grid cell, chosen among multiples of the median box by estimated cost.
 
     Small cells make each box cover many cells (binning costs); large ones
-    crowd many boxes into a cell (pair tests cost).  For each candidate the
-    number of (box, cell) entries is counted on a strided sample of the boxes
-    and the pairs per cell are estimated as if the entries were spread evenly
-    over the occupied extent.
+    crowd many boxes into a cell (pair tests cost).  For each candidate (half
+    the median box to eight times it; then on in steps of two up to the whole
+    model while the largest candidate is the cheapest) the number of (box,
+    cell) entries is counted on a strided sample of the boxes plus the boxes
+    much larger than the median (one block a thousand times the size of the
+    rest covers a billion small cells, and a sample would miss it), and the
+    pairs per cell are estimated as if the entries were spread evenly over
+    the occupied extent.
     """
     span = hi.max(axis=0) - origin
-    stride = max(1, len(lo) // _CELL_SAMPLE)
-    lo, hi = lo[::stride], hi[::stride]
-    extent = hi - lo
-    base = np.maximum(np.median(extent, axis=0), np.maximum(span, 1.0) * 1e-9)
-    cells = base * np.array([0.5, 1.0, 2.0, 4.0, 8.0])[:, None, None]  # (candidate, 1, axis)
-    spans = np.floor((hi - origin) / cells) - np.floor((lo - origin) / cells) + 1
-    entries = spans.prod(axis=2).sum(axis=1) * stride
+    n = len(lo)
+    stride = max(1, n // _CELL_SAMPLE)
+    sample = np.arange(0, n, stride)
+    base = np.maximum(np.median(hi[sample] - lo[sample], axis=0), np.maximum(span, 1.0) * 1e-9)
+    large = sample[:0]
+    if stride > 1:  # else the sample is every box
+        extent = hi - lo
+        large = np.flatnonzero((extent > 4 * base).any(axis=1))
+        if len(large) > _LARGEST:  # the ones covering most cells
+            score = (extent[large] / base + 1).prod(axis=1)
+            large = large[np.argpartition(score, -_LARGEST)[-_LARGEST:]]
+        if len(large):
+            sample = np.setdiff1d(sample, large, assume_unique=True)
+    groups = ((sample, stride), (large, 1))
+    factors = np.array([0.5, 1.0, 2.0, 4.0, 8.0])
+    with np.errstate(over="ignore"):  # a cell past the largest double holds everything
+        cells = base * factors[:, None]
+    cost = _cell_costs(lo, hi, origin, span, cells, groups)
+    top = float((span / base).max())
+    if int(np.argmin(cost)) == len(factors) - 1 and top > factors[-1]:
+        more = 2.0 ** np.arange(4, int(np.ceil(np.log2(top))) + 2)
+        with np.errstate(over="ignore"):
+            cells = base * more[:, None]
+        factors = np.concatenate([factors, more])
+        cost = np.concatenate([cost, _cell_costs(lo, hi, origin, span, cells, groups)])
+    with np.errstate(over="ignore"):
+        return base * factors[int(np.argmin(cost))]
+
+
+def _cell_costs(lo, hi, origin, span, cells, groups) -> np.ndarray:
+    """The estimated cost of a grid of each of ``cells`` (candidate, axis): the
+    entries of each group of boxes ``(rows, weight)``, and the pairs in a cell."""
+    cells = cells[:, None, :]  # (candidate, 1, axis)
+    entries = np.zeros(len(cells))
+    for rows, weight in groups:
+        if len(rows):
+            spans = np.floor((hi[rows] - origin) / cells) - np.floor((lo[rows] - origin) / cells)
+            entries += (spans + 1).prod(axis=2).sum(axis=1) * weight
     occupied = (np.floor(span / cells[:, 0]) + 1).prod(axis=1)
-    cost = entries + entries * entries / (2 * np.minimum(occupied, entries))
-    return cells[int(np.argmin(cost)), 0]
+    return entries + entries * entries / (2 * np.minimum(occupied, entries))
 
 
 def _empty() -> Contacts:

@@ -61,6 +61,46 @@ def test_contacts_of_boxes_sorted_on_an_axis(boxes, axis, budget):
         assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
 
 
+@settings(max_examples=200)
+@given(models("half", max_boxes=20), st.integers(1, 4), st.integers(0, 3), st.floats(1, 1e6))
+def test_contacts_with_a_few_huge_boxes_and_the_cell_chosen_on_a_sample(boxes, sample, count, size):
+    """Boxes many times the others' size, with the cell chosen on a sample of a few
+    boxes (as for large models): the huge ones are counted apart, pairs stay exact."""
+    huge = boxes[:count].copy()
+    huge[:, 1] = huge[:, 0] + size
+    boxes = np.concatenate([boxes, huge])
+    saved, contacts._CELL_SAMPLE = contacts._CELL_SAMPLE, sample
+    try:
+        assert as_dict(*touching_pairs(boxes)) == brute_force(boxes)
+    finally:
+        contacts._CELL_SAMPLE = saved
+
+
+def test_one_block_among_many_small_boxes_covers_few_cells():
+    """A block 10^4 times the size of 40,000 small boxes (which the cell is sampled
+    from): the cell grows with the block instead of cutting it into 10^12 cells."""
+    rng = np.random.default_rng(0)
+    lo = rng.uniform(0, 1000, (40_000, 3))
+    block = np.array([[[0, 0, 0], [1000, 1000, 1000]]], float)
+    boxes = np.concatenate([np.stack([lo, lo + 0.1], axis=1)[:20_000], block,
+                            np.stack([lo, lo + 0.1], axis=1)[20_000:]])  # fmt: skip
+    lo, hi = boxes[:, 0], boxes[:, 1]
+    origin = lo.min(axis=0)
+    cell = contacts._cell_size(lo, hi, origin)
+    spans = np.floor((hi - origin) / cell) - np.floor((lo - origin) / cell) + 1
+    assert spans.prod(axis=1).sum() < 10 * len(boxes)
+    pairs = touching_pairs(boxes).pairs
+    assert len(pairs) == 40_000 and (pairs == 20_000).any(axis=1).all()  # all in the block
+
+
+def test_extreme_coordinates_need_no_overflowing_cell():
+    """Boxes up to the largest doubles: candidate cells past them hold everything."""
+    boxes = np.array([[[0, 0, 0], [1e308] * 3], [[1, 1, 1], [2, 2, 2]],
+                      [[5e307, 0, 0], [1.7e308, 1, 1]]])  # fmt: skip
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
+        assert as_dict(*touching_pairs(boxes)) == brute_force(boxes) == {(0, 1): 3, (0, 2): 3}
+
+
 @contextmanager
 def _slab_entries(budget):
     saved, contacts._SLAB_ENTRIES = contacts._SLAB_ENTRIES, budget
