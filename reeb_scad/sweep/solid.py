@@ -318,17 +318,11 @@ class _Sweep:
             b = find(label[second]) if active[second] else find(-1 - second)
             if a != b:
                 self.found_weak.append(WeakContact(first, second, dim, height))
-        groups: dict[int, _Group] = {}
-        for key in keys:
-            root = find(key)
-            group = groups.get(root)
-            if group is None:
-                group = groups[root] = _Group([], [])
-            if key >= 0:
-                group.labels.append(key)
-            else:
-                group.new_boxes.append(-1 - key)
-        return list(groups.values()), witness
+        groups = [
+            _Group([key for key in members if key >= 0], [-1 - key for key in members if key < 0])
+            for members in keys.to_sets()
+        ]
+        return groups, witness
 
     def _settle(self, group: _Group, height: float, step: Step | None) -> None:
         """Split what lost boxes; make a node wherever the group is not regular."""
