@@ -50,23 +50,15 @@ class RawGraph:
 def node_kind(down: int, up: int) -> str:
     """What a node with ``down`` arcs below and ``up`` above is (one below and
     one above, a regular node kept for show, counts as a join)."""
-    if down == 0:
-        return "min"
-    if up == 0:
-        return "max"
-    if up == 1:
-        return "join"
-    if down == 1:
-        return "split"
-    return "saddle"
+    return node_kinds(np.array([down]), np.array([up]))[0]
 
 
 _KINDS = ("min", "max", "join", "split", "saddle")
 
 
 def node_kinds(down: np.ndarray, up: np.ndarray) -> list[str]:
-    """:func:`node_kind` of every node at once (a function call per node costs
-    a tenth of a second per million nodes).
+    """:func:`node_kind` of every node at once: none below is a minimum, none
+    above a maximum, then one above a join, one below a split, else a saddle.
 
     >>> node_kinds(np.array([0, 1, 1, 1, 2]), np.array([2, 0, 1, 2, 2]))
     ['min', 'max', 'join', 'split', 'saddle']
