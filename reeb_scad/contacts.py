@@ -227,19 +227,19 @@ def _cell_size(lo: np.ndarray, hi: np.ndarray, origin: np.ndarray) -> np.ndarray
         if len(large):
             sample = np.setdiff1d(sample, large, assume_unique=True)
     groups = ((sample, stride), (large, 1))
-    factors = np.array([0.5, 1.0, 2.0, 4.0, 8.0])
-    with np.errstate(over="ignore"):  # a cell past the largest double holds everything
-        cells = base * factors[:, None]
+
+    def candidates(factors: np.ndarray) -> np.ndarray:  # (candidate, axis)
+        with np.errstate(over="ignore"):  # a cell past the largest double holds everything
+            return base * factors[:, None]
+
+    cells = candidates(np.array([0.5, 1.0, 2.0, 4.0, 8.0]))
     cost = _cell_costs(lo, hi, origin, span, cells, groups)
     top = float((span / base).max())
-    if int(np.argmin(cost)) == len(factors) - 1 and top > factors[-1]:
-        more = 2.0 ** np.arange(4, int(np.ceil(np.log2(top))) + 2)
-        with np.errstate(over="ignore"):
-            cells = base * more[:, None]
-        factors = np.concatenate([factors, more])
-        cost = np.concatenate([cost, _cell_costs(lo, hi, origin, span, cells, groups)])
-    with np.errstate(over="ignore"):
-        return base * factors[int(np.argmin(cost))]
+    if int(np.argmin(cost)) == len(cells) - 1 and top > 8.0:
+        more = candidates(2.0 ** np.arange(4, int(np.ceil(np.log2(top))) + 2))
+        cells = np.concatenate([cells, more])
+        cost = np.concatenate([cost, _cell_costs(lo, hi, origin, span, more, groups)])
+    return cells[int(np.argmin(cost))]
 
 
 def _cell_costs(lo, hi, origin, span, cells, groups) -> np.ndarray:
