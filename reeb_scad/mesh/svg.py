@@ -519,10 +519,10 @@ class _PathReader:
         """The segment of command ``c``, its parameters all read."""
         x, y, xx, yy, path = self.x, self.y, self.xx, self.yy, self.paths[-1]
         cubic = quadratic = False
-        if c == "h":
-            xx, yy = xx, y
+        if c == "h":  # a line along x: y stays
+            yy = y
         elif c == "v":
-            xx, yy = x, yy
+            xx = x
         if c == "m":
             self.cmd = "l" if relative else "L"  # further pairs are lines
             if path:
