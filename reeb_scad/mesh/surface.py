@@ -46,6 +46,14 @@ class TriangleMesh:
         return label_components(len(self.vertices), self.edges.endpoints)
 
 
+def edge_keys(triangles: np.ndarray, n_vertices: int) -> np.ndarray:
+    """One key per half-edge (corner k to corner k + 1 of each triangle, in order):
+    ``lo * n_vertices + hi`` of its two vertex ids, the same for both halves."""
+    a = triangles.ravel()
+    b = triangles[:, [1, 2, 0]].ravel()
+    return np.minimum(a, b) * n_vertices + np.maximum(a, b)
+
+
 @dataclass(frozen=True)
 class EdgeTable:
     endpoints: np.ndarray  # (ne, 2) vertex ids, smaller first
@@ -56,10 +64,7 @@ class EdgeTable:
     def build(
         triangles: np.ndarray, n_vertices: int, where: str = "the mesh", vertices=None
     ) -> EdgeTable:
-        a = triangles.ravel()
-        b = triangles[:, [1, 2, 0]].ravel()
-        lo, hi = np.minimum(a, b), np.maximum(a, b)
-        keys = lo * n_vertices + hi
+        keys = edge_keys(triangles, n_vertices)
         unique, edge_of_half, counts = np.unique(keys, return_inverse=True, return_counts=True)
         if (counts != 2).any():
             bad = int(np.nonzero(counts != 2)[0][0])
@@ -166,9 +171,8 @@ def welded(vertices: np.ndarray, triangles: np.ndarray):
 
 def _crowded_edges(triangles: np.ndarray, n: int) -> np.ndarray:
     """The edges (pairs of vertex ids, smaller first) of more than two triangles."""
-    ends = np.sort(np.stack([triangles.ravel(), triangles[:, [1, 2, 0]].ravel()], 1), axis=1)
-    edges, counts = np.unique(ends, axis=0, return_counts=True)
-    return edges[counts > 2]
+    keys, counts = np.unique(edge_keys(triangles, n), return_counts=True)
+    return np.stack(np.divmod(keys[counts > 2], n), axis=1)
 
 
 def _with_midpoints(vertices: np.ndarray, triangles: np.ndarray, edges: np.ndarray):
@@ -220,8 +224,7 @@ def _split_at_vertices_on_edges(vertices: np.ndarray, triangles: np.ndarray):
     boxes and extrusions, so only edges along an axis, which are exact, are cut.
     """
     n = len(vertices)
-    ends = np.sort(np.stack([triangles.ravel(), triangles[:, [1, 2, 0]].ravel()], 1), axis=1)
-    a, b = np.divmod(np.unique(ends[:, 0] * n + ends[:, 1]), n)  # each edge once, though a
+    a, b = np.divmod(np.unique(edge_keys(triangles, n)), n)  # each edge once, though a
     # cut may show one side of it only
     cuts: dict[tuple[int, int], list[int]] = {}
     for axis in range(3):
@@ -282,8 +285,7 @@ def separate_touching_sheets(vertices: np.ndarray, faces: np.ndarray):
     """
     n = len(vertices)
     a = faces.ravel()
-    b = faces[:, [1, 2, 0]].ravel()
-    keys = np.minimum(a, b) * n + np.maximum(a, b)
+    keys = edge_keys(faces, n)
     order = np.argsort(keys, kind="stable")
     unique, first, counts = np.unique(keys[order], return_index=True, return_counts=True)
     if (counts <= 2).all() or (counts % 2).any():
