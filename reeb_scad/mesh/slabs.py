@@ -38,15 +38,19 @@ from reeb_scad.graph import RawGraph
 from reeb_scad.mesh.ascending import classify
 from reeb_scad.mesh.surface import TriangleMesh
 
+#: (triangle, slab) parts cut at once: bounds a cut's memory (some 100 bytes a part).
+PARTS_PER_CHUNK = 2_000_000
+
 
 def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
     """The surface and the solid Reeb graph of height ``axis`` on a closed mesh."""
-    cut, loops, regions = _sections(mesh, axis)
-    below, above = cut.pieces_of(loops)
-    surface = cut.graph(np.arange(cut.component_count), below, above)
+    cut, loops = _sections(mesh, axis)
+    surface = cut.graph(np.arange(cut.component_count), loops.below, loops.above)
     # Pieces that bound one region, below or above it, are one node of the solid.
+    regions = loops.region
     lead = np.full(regions.max(initial=-1) + 1, -1, np.int64)
     lead[regions[::-1]] = np.arange(loops.count)[::-1]  # each region's first loop
+    below, above = loops.below, loops.above
     pairs = np.concatenate(
         [
             np.column_stack([below, below[lead[regions]]]),
@@ -61,40 +65,65 @@ def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
 
 def find_hole(mesh: TriangleMesh, axis: int):
     """A cross-section of the solid with a hole: ``(below, above, point)``, the critical
-    heights around it and a point of the hole's rim (in the plane's two axes), or
-    ``None`` when every cross-section is a set of disks (then both graphs agree)."""
-    cut, loops, regions = _sections(mesh, axis)
-    holes = np.nonzero(regions != np.arange(loops.count))[0]
-    if not len(holes):
+    heights around the lowest plane with a hole and a point of a hole's rim (in the
+    plane's two axes), or ``None`` when every cross-section is a set of disks (then
+    both graphs agree)."""
+    cut, loops = _sections(mesh, axis)
+    if loops.hole is None:
         return None
-    owner, plane, ends = loops.segments
-    first = int(np.nonzero(owner == holes[0])[0][0])
-    j = int(plane[first])
+    j, point = loops.hole
     above = cut.levels[j + 1] if j + 1 < len(cut.levels) else cut.levels[j]
-    return float(cut.levels[j]), float(above), tuple(float(c) for c in ends[first, 0])
+    return float(cut.levels[j]), float(above), point
 
 
 def _sections(mesh: TriangleMesh, axis: int):
-    """The mesh's cut along ``axis``, its loops and their regions, made once per mesh
-    (``--compare`` asks for the solid graph, then for a hole to explain it)."""
+    """The mesh's cut along ``axis`` and its loops, made once per mesh (``--compare``
+    asks for the solid graph, then for a hole to explain it)."""
     key = ("slab sections", axis)
     if key not in mesh.derived:
         cut = _Cut(mesh, axis)
-        loops = cut.loops()
-        mesh.derived[key] = (cut, loops, cut.regions(loops))
+        mesh.derived[key] = (cut, cut.loops())
     return mesh.derived[key]
 
 
-class _Loops:
-    """Contour loops on the planes: one label per crossing of an edge and a plane."""
+def chunks(low: np.ndarray, high: np.ndarray, slots: int, size: int | None = None):
+    """Runs ``(s0, s1)`` of the slots ``0..slots-1`` that together hold about ``size``
+    of the items (:data:`PARTS_PER_CHUNK`), item ``i`` being in slots
+    ``low[i]..high[i] - 1`` (a slot alone may hold more).  A cut is made a run at
+    a time, so that its memory stays bounded however many slabs a triangle crosses.
 
-    def __init__(self, edge, plane, label, count, segments) -> None:
-        self.edge, self.plane, self.label, self.count = edge, plane, label, count
-        self.segments = segments  # (loop, plane, (2, 2) end points) of each crossed triangle
+    >>> chunks(np.array([0, 0, 2]), np.array([4, 1, 3]), 4, size=3)
+    [(0, 2), (2, 4)]
+    """
+    if not slots:
+        return []
+    per_slot = np.cumsum(
+        np.bincount(low, minlength=slots + 1) - np.bincount(high, minlength=slots + 1)
+    )[:slots]
+    run = np.concatenate([[0], np.cumsum(per_slot)[:-1]]) // max(size or PARTS_PER_CHUNK, 1)
+    starts = np.flatnonzero(np.diff(run, prepend=-1))
+    ends = np.append(starts[1:], slots)
+    return [(int(s0), int(s1)) for s0, s1 in zip(starts, ends)]
+
+
+class _Loops:
+    """Contour loops on the planes, each with the surface pieces just below and above
+    it and its region (its own number for an outer loop, its outer loop's for a
+    hole), and ``hole``: ``(plane, point)`` of a hole on the lowest plane with one."""
+
+    def __init__(self, below, above, region, hole) -> None:
+        self.below, self.above, self.region, self.hole = below, above, region, hole
+        self.count = len(below)
 
 
 class _Cut:
-    """The mesh cut by one plane just above each critical height."""
+    """The mesh cut by one plane just above each critical height.
+
+    An edge's part in each slab it crosses is a *part*, numbered edge by edge
+    (:meth:`_part`); parts that share a triangle's part in a slab are one
+    connected *piece* of the surface (``piece_of``).  Pieces and loops are
+    found a run of slabs at a time (:func:`chunks`).
+    """
 
     def __init__(self, mesh: TriangleMesh, axis: int) -> None:
         vertices, triangles = mesh.vertices, mesh.triangles
@@ -121,52 +150,69 @@ class _Cut:
         self.edge_low = np.searchsorted(self.planes, z.min(axis=1))  # first slab of each edge
         self.edge_high = np.searchsorted(self.planes, z.max(axis=1))  # last slab
         spans = self.edge_high - self.edge_low + 1
-        self.piece_start = np.concatenate([[0], np.cumsum(spans)[:-1]])
-        self.piece_count = int(spans.sum())
+        self.part_start = np.concatenate([[0], np.cumsum(spans)[:-1]])
         tz = height[triangles]
         self.tri_low = np.searchsorted(self.planes, tz.min(axis=1))
         self.tri_high = np.searchsorted(self.planes, tz.max(axis=1))
-        self.piece_of = self._pieces()
+        self.piece_of = np.empty(int(spans.sum()), np.int64)
+        self.piece_slab, self.piece_first = self._pieces()
 
-    def _piece(self, edge: np.ndarray, slab: np.ndarray) -> np.ndarray:
-        return self.piece_start[edge] + slab - self.edge_low[edge]
+    def _part(self, edge: np.ndarray, slab: np.ndarray) -> np.ndarray:
+        return self.part_start[edge] + slab - self.edge_low[edge]
 
-    def _pieces(self) -> np.ndarray:
-        """Each edge's part in each slab -> the connected piece of surface it is in."""
-        counts = self.tri_high - self.tri_low + 1
-        tri = np.repeat(np.arange(len(counts)), counts)
-        slab = ranges(self.tri_low, counts)
-        pairs = []
-        present = []
-        for k in range(3):
-            e = self.of_triangle[tri, k]
-            inside = (self.edge_low[e] <= slab) & (slab <= self.edge_high[e])
-            present.append(np.where(inside, self._piece(e, slab), -1))
-        anchor = np.max(present, axis=0)  # a present piece of each triangle part
-        for k in range(3):
-            ok = present[k] >= 0
-            pairs.append(np.column_stack([present[k][ok], anchor[ok]]))
-        return label_components(self.piece_count, np.concatenate(pairs))
+    def _pieces(self) -> tuple[np.ndarray, np.ndarray]:
+        """Label every part with its piece (``piece_of``); each piece's slab and first
+        part.  Pieces are numbered slab run by slab run, and within a run by their
+        first part."""
+        slabs, first_parts, count = [], [], 0
+        for s0, s1 in chunks(self.tri_low, self.tri_high + 1, len(self.planes) + 1):
+            tri, slab = _clipped(self.tri_low, self.tri_high + 1, s0, s1)
+            local = _Numbering(self.edge_low, self.edge_high + 1, s0, s1)
+            present = []
+            for k in range(3):
+                e = self.of_triangle[tri, k]
+                inside = (self.edge_low[e] <= slab) & (slab <= self.edge_high[e])
+                present.append(np.where(inside, local.of(e, slab), -1))
+            anchor = np.max(present, axis=0)  # a present part of each triangle part
+            pairs = [np.column_stack([p[p >= 0], anchor[p >= 0]]) for p in present]
+            label = label_components(local.count, np.concatenate(pairs))
+            edge, slab = local.items()
+            self.piece_of[self._part(edge, slab)] = label + count
+            first = np.empty(int(label.max(initial=-1)) + 1, np.int64)
+            first[label[::-1]] = np.arange(local.count)[::-1]
+            slabs.append(slab[first])
+            first_parts.append(self._part(edge[first], slab[first]))
+            count += len(first)
+        return _joined(slabs), _joined(first_parts)
 
     def loops(self) -> _Loops:
         """The contour loops on every plane, from the triangles each plane crosses."""
-        spans = self.edge_high - self.edge_low
-        edge = np.repeat(np.arange(len(spans)), spans)
-        plane = ranges(self.edge_low, spans)
-        start = np.concatenate([[0], np.cumsum(spans)[:-1]])
-        counts = self.tri_high - self.tri_low
-        tri = np.repeat(np.arange(len(counts)), counts)
-        tplane = ranges(self.tri_low, counts)
-        crossing = []
-        for k in range(3):
-            e = self.of_triangle[tri, k]
-            crosses = (self.edge_low[e] <= tplane) & (tplane < self.edge_high[e])
-            crossing.append(np.where(crosses, start[e] + tplane - self.edge_low[e], -1))
-        crossing = np.sort(np.stack(crossing, axis=1), axis=1)[:, 1:]  # the two crossed edges
-        label = label_components(len(edge), crossing)
-        ends = self._points(edge[crossing], tplane[:, None])
-        segments = (label[crossing[:, 0]], tplane, ends)
-        return _Loops(edge, plane, label, int(label.max(initial=-1)) + 1, segments)
+        below, above, region, hole, count = [], [], [], None, 0
+        for p0, p1 in chunks(self.tri_low, self.tri_high, len(self.planes)):
+            tri, plane = _clipped(self.tri_low, self.tri_high, p0, p1)
+            local = _Numbering(self.edge_low, self.edge_high, p0, p1)
+            crossing = []
+            for k in range(3):
+                e = self.of_triangle[tri, k]
+                crosses = (self.edge_low[e] <= plane) & (plane < self.edge_high[e])
+                crossing.append(np.where(crosses, local.of(e, plane), -1))
+            crossing = np.sort(np.stack(crossing, axis=1), axis=1)[:, 1:]  # the two crossed
+            label = label_components(local.count, crossing)
+            loops = int(label.max(initial=-1)) + 1
+            first = np.empty(loops, np.int64)
+            first[label[::-1]] = np.arange(local.count)[::-1]
+            edge, on = local.items()
+            edge, on = edge[first], on[first]
+            below.append(self.piece_of[self._part(edge, on)])
+            above.append(self.piece_of[self._part(edge, on + 1)])
+            ends = self._points(local.edge_of(crossing), plane[:, None])
+            owner = label[crossing[:, 0]]
+            here = self._regions(loops, owner, plane, ends)
+            region.append(here + count)
+            if hole is None:
+                hole = _lowest_hole(here, on, owner, plane, ends)
+            count += loops
+        return _Loops(_joined(below), _joined(above), _joined(region), hole)
 
     def _points(self, edge: np.ndarray, plane: np.ndarray) -> np.ndarray:
         """Where edges cross planes, in the plane's two coordinates."""
@@ -177,27 +223,19 @@ class _Cut:
         pb = self.vertices[b][..., self.plane_axes]
         return pa + (pb - pa) * t[..., None]
 
-    def pieces_of(self, loops: _Loops) -> tuple[np.ndarray, np.ndarray]:
-        """The surface piece just below and just above each loop."""
-        first = np.full(loops.count, -1, np.int64)
-        first[loops.label[::-1]] = np.arange(len(loops.label))[::-1]
-        edge, plane = loops.edge[first], loops.plane[first]
-        below = self.piece_of[self._piece(edge, plane)]
-        above = self.piece_of[self._piece(edge, plane + 1)]
-        return below, above
-
-    def regions(self, loops: _Loops) -> np.ndarray:
-        """A region label for each loop: an outer loop's own, a hole's its outer loop's."""
-        region = np.arange(loops.count)
-        owner, plane, ends = loops.segments
-        if not loops.count:
+    @staticmethod
+    def _regions(count: int, owner: np.ndarray, plane: np.ndarray, ends: np.ndarray):
+        """A region label for each of ``count`` loops (``owner``: the loop of each
+        segment, on ``plane``): an outer loop's own, a hole's its outer loop's."""
+        region = np.arange(count)
+        if not count:
             return region
-        loop_plane = np.zeros(loops.count, np.int64)
+        loop_plane = np.zeros(count, np.int64)
         loop_plane[owner] = plane
         order = np.argsort(owner, kind="stable")
         owner, ends = owner[order], ends[order]
-        start = np.searchsorted(owner, np.arange(loops.count))
-        size = np.searchsorted(owner, np.arange(loops.count), side="right") - start
+        start = np.searchsorted(owner, np.arange(count))
+        size = np.searchsorted(owner, np.arange(count), side="right") - start
         sample = ends[start, 0]  # a point on each loop
         for j in np.unique(loop_plane):
             here = np.nonzero(loop_plane == j)[0]
@@ -217,39 +255,87 @@ class _Cut:
 
     @property
     def component_count(self) -> int:
-        return int(self.piece_of.max(initial=-1)) + 1
+        return len(self.piece_slab)
 
     def graph(self, class_of: np.ndarray, below: np.ndarray, above: np.ndarray) -> RawGraph:
         """Nodes at the slabs' critical heights, one per class of surface pieces
-        (``class_of``: piece component -> class), and arcs from ``below`` to ``above``."""
-        _, node_of_component = np.unique(class_of, return_inverse=True)
-        node_of_component = node_of_component.ravel()
-        count = int(node_of_component.max(initial=-1)) + 1
-        node_of_piece = node_of_component[self.piece_of]
+        (``class_of``: piece -> class), and arcs from ``below`` to ``above``."""
+        _, node_of_piece = np.unique(class_of, return_inverse=True)
+        node_of_piece = node_of_piece.ravel()
+        count = int(node_of_piece.max(initial=-1)) + 1
         slab = np.zeros(count, np.int64)
-        slab[node_of_piece] = ranges(self.edge_low, self.edge_high - self.edge_low + 1)
+        slab[node_of_piece] = self.piece_slab
         heights = self.levels[slab]
         # A point for each node: a vertex in it, a critical one where there is one.
         vertex_slab = np.searchsorted(self.planes, self.height)
         edge_of_vertex = np.zeros(len(self.vertices), np.int64)
         edge_of_vertex[self.endpoints[:, 0]] = np.arange(len(self.endpoints))
         edge_of_vertex[self.endpoints[:, 1]] = np.arange(len(self.endpoints))
-        vertex_node = node_of_piece[self._piece(edge_of_vertex, vertex_slab)]
+        vertex_node = node_of_piece[self.piece_of[self._part(edge_of_vertex, vertex_slab)]]
         chosen = np.full(count, -1, np.int64)
         order = np.argsort(self.is_critical, kind="stable")  # critical vertices last: they win
         chosen[vertex_node[order]] = order
         points = self.vertices[np.maximum(chosen, 0)].copy()
         lone = chosen < 0  # a band with no vertex: where its first edge crosses the height
         if lone.any():
+            latest = np.argsort(self.piece_first)[::-1]  # so that each node's first part wins
             first = np.zeros(count, np.int64)
-            first[node_of_piece[::-1]] = np.arange(len(node_of_piece))[::-1]
-            edge = np.searchsorted(self.piece_start, first[lone], side="right") - 1
+            first[node_of_piece[latest]] = self.piece_first[latest]
+            edge = np.searchsorted(self.part_start, first[lone], side="right") - 1
             a, b = self.endpoints[edge, 0], self.endpoints[edge, 1]
             za, zb = self.height[a], self.height[b]
             t = np.clip((heights[lone] - za) / np.where(zb != za, zb - za, 1.0), 0, 1)
             points[lone] = self.vertices[a] + (self.vertices[b] - self.vertices[a]) * t[:, None]
-        arcs = np.column_stack([node_of_component[below], node_of_component[above]])
+        arcs = np.column_stack([node_of_piece[below], node_of_piece[above]])
         return RawGraph(heights.astype(float), points, arcs.reshape(-1, 2).astype(np.int64))
+
+
+class _Numbering:
+    """The items of a run ``s0..s1-1`` of slots (slabs or planes): edge ``e`` holds
+    slots ``low[e]..high[e] - 1``; its items in the run are numbered together, edge
+    by edge, so that each run is labelled on its own."""
+
+    def __init__(self, low: np.ndarray, high: np.ndarray, s0: int, s1: int) -> None:
+        self.low = np.maximum(low, s0)
+        sizes = np.maximum(np.minimum(high, s1) - self.low, 0)
+        self.start = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+        self.sizes = sizes
+        self.count = int(sizes.sum())
+
+    def of(self, edge: np.ndarray, slot: np.ndarray) -> np.ndarray:
+        return self.start[edge] + slot - self.low[edge]
+
+    def items(self) -> tuple[np.ndarray, np.ndarray]:
+        """The edge and the slot of every item, in their order."""
+        edge = np.repeat(np.arange(len(self.sizes)), self.sizes)
+        return edge, ranges(self.low[self.sizes > 0], self.sizes[self.sizes > 0])
+
+    def edge_of(self, item: np.ndarray) -> np.ndarray:
+        """The edge of each item."""
+        return np.searchsorted(self.start, item, side="right") - 1
+
+
+def _clipped(low: np.ndarray, high: np.ndarray, s0: int, s1: int):
+    """``(item, slot)`` for every slot ``s0 <= slot < s1`` of item ``i``'s
+    ``low[i]..high[i] - 1``."""
+    first = np.maximum(low, s0)
+    sizes = np.maximum(np.minimum(high, s1) - first, 0)
+    return np.repeat(np.arange(len(low)), sizes), ranges(first, sizes)
+
+
+def _lowest_hole(region, loop_plane, owner, plane, ends):
+    """``(plane, point)`` of a hole loop on the lowest plane with one (a point of its
+    rim, in the plane's two axes), or ``None`` when no loop here is a hole."""
+    holes = np.flatnonzero(region != np.arange(len(region)))
+    if not len(holes):
+        return None
+    hole = holes[np.argmin(loop_plane[holes])]
+    segment = int(np.flatnonzero(owner == hole)[0])
+    return int(plane[segment]), tuple(float(c) for c in ends[segment, 0])
+
+
+def _joined(parts: list[np.ndarray]) -> np.ndarray:
+    return np.concatenate(parts) if parts else np.zeros(0, np.int64)
 
 
 def loops_around(points: np.ndarray, ends: np.ndarray, owner: np.ndarray):

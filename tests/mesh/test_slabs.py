@@ -71,6 +71,17 @@ def test_both_graphs_equal_the_exact_sweeps_in_general_position(boxes, axis):
     _equal_to_the_exact_sweeps(boxes, axis)
 
 
+@settings(max_examples=60, deadline=None)
+@given(models("integer"), AXIS, st.integers(1, 12))
+def test_both_graphs_equal_the_exact_sweeps_cut_a_few_parts_at_a_time(boxes, axis, size):
+    from unittest import mock
+
+    from reeb_scad.mesh import slabs
+
+    with mock.patch.object(slabs, "PARTS_PER_CHUNK", size):
+        _equal_to_the_exact_sweeps(boxes, axis)
+
+
 def _equal_to_the_exact_sweeps(boxes, axis):
     surface, solid = _graphs(mesh_boxes(boxes).mesh, axis)
     assert same_graph(solid, reeb_scad.reeb_graph(boxes, axis, method="sweep"))
@@ -104,6 +115,34 @@ def test_solid_graph_equals_cereeberus_on_tetrahedra_of_boxes(boxes, axis):
     mesh = mesh_boxes(boxes).mesh
     _, solid = _graphs(mesh, axis)
     assert same_graph(solid, cereeberus_solid_graph(mesh, axis))
+
+
+def _exactly(graph):
+    return sorted(graph.nodes(data=True)), sorted(graph.edges())
+
+
+@pytest.mark.parametrize("name", ["tubes in a tube", "hollow ball", "tilted cup", "pretzel"])
+@pytest.mark.parametrize("size", [1, 7, 100])
+def test_a_cut_made_a_run_of_slabs_at_a_time_is_the_same_cut(monkeypatch, name, size):
+    """Pieces and loops are found a few parts at a time, so that memory stays bounded;
+    runs as short as one slab give the same graphs, node for node, and the same hole."""
+    from reeb_scad.mesh import slabs
+
+    def cut(parts):
+        monkeypatch.setattr(slabs, "PARTS_PER_CHUNK", parts)
+        mesh = mesh_tree(parse_tree(CURVED[name]).tree).mesh
+        return [_exactly(g) for g in _graphs(mesh, 2)], slabs.find_hole(mesh, 2)
+
+    whole = cut(10**9)
+    assert cut(size) == whole
+    assert len(slabs.chunks(*_triangle_slabs(name), size)) > 1
+
+
+def _triangle_slabs(name):
+    from reeb_scad.mesh.slabs import _Cut
+
+    made = _Cut(mesh_tree(parse_tree(CURVED[name]).tree).mesh, 2)
+    return made.tri_low, made.tri_high + 1, len(made.planes) + 1
 
 
 def test_regions_nest_by_parity():
