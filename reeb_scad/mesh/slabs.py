@@ -34,17 +34,24 @@ import numpy as np
 
 from reeb_scad.axes import plane_axes
 from reeb_scad.connectivity import label_components, ranges
+from reeb_scad.contacts import touching_pairs
 from reeb_scad.graph import RawGraph
 from reeb_scad.mesh.ascending import classify
 from reeb_scad.mesh.surface import TriangleMesh
 
 #: (triangle, slab) parts cut at once: bounds a cut's memory (some 100 bytes a part).
 PARTS_PER_CHUNK = 2_000_000
+#: Triangles: a group of shells this large is cut on the planes of its own heights.
+SMALLEST_GROUP = 5_000
 
 
 def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
     """The surface and the solid Reeb graph of height ``axis`` on a closed mesh."""
-    cut, loops = _sections(mesh, axis)
+    graphs = [_slab_graphs(cut, loops) for cut, loops in _sections(mesh, axis)]
+    return _disjoint([s for s, _ in graphs]), _disjoint([s for _, s in graphs])
+
+
+def _slab_graphs(cut: _Cut, loops: _Loops) -> tuple[RawGraph, RawGraph]:
     surface = cut.graph(np.arange(cut.component_count), loops.below, loops.above)
     # Pieces that bound one region, below or above it, are one node of the solid.
     regions = loops.region
@@ -63,27 +70,87 @@ def slab_graphs(mesh: TriangleMesh, axis: int) -> tuple[RawGraph, RawGraph]:
     return surface, solid
 
 
+def _disjoint(graphs: list[RawGraph]) -> RawGraph:
+    """The graph of the parts' disjoint union: their nodes one after another."""
+    if len(graphs) == 1:
+        return graphs[0]
+    offsets = np.cumsum([0] + [len(g.heights) for g in graphs[:-1]])
+    return RawGraph(
+        np.concatenate([g.heights for g in graphs]),
+        np.concatenate([g.points for g in graphs]),
+        np.concatenate([g.arcs + offset for g, offset in zip(graphs, offsets)]),
+    )
+
+
 def find_hole(mesh: TriangleMesh, axis: int):
     """A cross-section of the solid with a hole: ``(below, above, point)``, the critical
     heights around the lowest plane with a hole and a point of a hole's rim (in the
     plane's two axes), or ``None`` when every cross-section is a set of disks (then
     both graphs agree)."""
-    cut, loops = _sections(mesh, axis)
-    if loops.hole is None:
-        return None
-    j, point = loops.hole
-    above = cut.levels[j + 1] if j + 1 < len(cut.levels) else cut.levels[j]
-    return float(cut.levels[j]), float(above), point
+    found = []
+    for cut, loops in _sections(mesh, axis):
+        if loops.hole is not None:
+            j, point = loops.hole
+            above = cut.levels[j + 1] if j + 1 < len(cut.levels) else cut.levels[j]
+            found.append((float(cut.planes[j]), float(cut.levels[j]), float(above), point))
+    return min(found)[1:] if found else None
 
 
-def _sections(mesh: TriangleMesh, axis: int):
-    """The mesh's cut along ``axis`` and its loops, made once per mesh (``--compare``
-    asks for the solid graph, then for a hole to explain it)."""
+def _sections(mesh: TriangleMesh, axis: int) -> list[tuple[_Cut, _Loops]]:
+    """The cut along ``axis`` of each group of the mesh's shells (:func:`groups`) and
+    its loops, made once per mesh (``--compare`` asks for the solid graph, then for
+    a hole to explain it)."""
     key = ("slab sections", axis)
     if key not in mesh.derived:
-        cut = _Cut(mesh, axis)
-        mesh.derived[key] = (cut, cut.loops())
+        made = []
+        for part in groups(mesh):
+            cut = _Cut(part, axis)
+            made.append((cut, cut.loops()))
+        mesh.derived[key] = made
     return mesh.derived[key]
+
+
+def groups(mesh: TriangleMesh, smallest: int | None = None) -> list[TriangleMesh]:
+    """The mesh as meshes to be cut apart, each on the planes of its own critical heights.
+
+    Shells whose boxes do not meet cannot share a cross-section's region, so
+    each group of shells joined by meeting boxes is cut on its own: a plate of
+    parts side by side then costs what its parts cost, not each part cut at
+    every part's heights.  Groups of fewer than ``smallest`` triangles
+    (:data:`SMALLEST_GROUP`) are cut together, and a mesh of one group is
+    itself.
+
+    >>> from reeb_scad.mesh.meshing import mesh_boxes
+    >>> apart = np.array([[[0, 0, 0], [1, 1, 1]], [[3, 0, 0], [4, 1, 2]]], float)
+    >>> [len(part.triangles) for part in groups(mesh_boxes(apart).mesh, smallest=1)]
+    [12, 12]
+    """
+    smallest = SMALLEST_GROUP if smallest is None else smallest
+    shell = mesh.components()
+    count = int(shell.max(initial=-1)) + 1
+    if count < 2 or len(mesh.triangles) < 2 * smallest:
+        return [mesh]
+    low = np.full((count, 3), np.inf)
+    high = np.full((count, 3), -np.inf)
+    np.minimum.at(low, shell, mesh.vertices)
+    np.maximum.at(high, shell, mesh.vertices)
+    pairs, _ = touching_pairs(np.stack([low, high], axis=1))
+    group = label_components(count, pairs)[shell[mesh.triangles[:, 0]]]
+    sizes = np.bincount(group)
+    group = np.where(sizes[group] >= smallest, group, len(sizes))  # the small ones, together
+    present = np.unique(group)
+    if len(present) < 2:
+        return [mesh]
+    return [_submesh(mesh, np.flatnonzero(group == g)) for g in present]
+
+
+def _submesh(mesh: TriangleMesh, triangles: np.ndarray) -> TriangleMesh:
+    """The mesh of some of a mesh's triangles, its vertices in the same order."""
+    corners = mesh.triangles[triangles]
+    used = np.unique(corners)
+    number = np.empty(len(mesh.vertices), np.int64)
+    number[used] = np.arange(len(used))
+    return TriangleMesh(mesh.vertices[used], number[corners])
 
 
 def chunks(low: np.ndarray, high: np.ndarray, slots: int, size: int | None = None):

@@ -43,6 +43,10 @@ CURVED = {
     ),
     "pretzel": 'linear_extrude(2) text("B8", size=6);',
     "twisted": "linear_extrude(height=4, twist=120) translate([1, 0]) square([2, 1]);",
+    "plate of parts": (
+        "sphere(2, $fn=12); translate([6, 0, 1]) rotate([90, 0, 0]) cylinder(h=2, r=1.5, $fn=10);"
+        " translate([0, 7, 0.5]) difference() { sphere(3, $fn=16); sphere(2, $fn=12); }"
+    ),
     "hull and hole": (
         "difference() { hull() { sphere(1); translate([5, 0, 0]) sphere(1); }"
         " translate([2.5, 0, -2]) cylinder(h=4, r=0.5); }"
@@ -78,7 +82,10 @@ def test_both_graphs_equal_the_exact_sweeps_cut_a_few_parts_at_a_time(boxes, axi
 
     from reeb_scad.mesh import slabs
 
-    with mock.patch.object(slabs, "PARTS_PER_CHUNK", size):
+    with (
+        mock.patch.object(slabs, "PARTS_PER_CHUNK", size),
+        mock.patch.object(slabs, "SMALLEST_GROUP", 1),  # every group of shells apart
+    ):
         _equal_to_the_exact_sweeps(boxes, axis)
 
 
@@ -121,20 +128,29 @@ def _exactly(graph):
     return sorted(graph.nodes(data=True)), sorted(graph.edges())
 
 
-@pytest.mark.parametrize("name", ["tubes in a tube", "hollow ball", "tilted cup", "pretzel"])
+@pytest.mark.parametrize(
+    "name", ["tubes in a tube", "hollow ball", "tilted cup", "pretzel", "plate of parts"]
+)
 @pytest.mark.parametrize("size", [1, 7, 100])
 def test_a_cut_made_a_run_of_slabs_at_a_time_is_the_same_cut(monkeypatch, name, size):
-    """Pieces and loops are found a few parts at a time, so that memory stays bounded;
-    runs as short as one slab give the same graphs, node for node, and the same hole."""
+    """Pieces and loops are found a few parts at a time, so that memory stays bounded,
+    and groups of shells apart are cut apart; runs as short as one slab and every
+    group on its own give the same graphs, node for node, and a hole on the same
+    lowest plane (cut apart, the plane is nearer and the hole's span longer)."""
     from reeb_scad.mesh import slabs
 
-    def cut(parts):
+    def cut(parts, smallest=10**9):
         monkeypatch.setattr(slabs, "PARTS_PER_CHUNK", parts)
+        monkeypatch.setattr(slabs, "SMALLEST_GROUP", smallest)
         mesh = mesh_tree(parse_tree(CURVED[name]).tree).mesh
         return [_exactly(g) for g in _graphs(mesh, 2)], slabs.find_hole(mesh, 2)
 
     whole = cut(10**9)
     assert cut(size) == whole
+    graphs, hole = cut(size, smallest=1)
+    assert graphs == whole[0]
+    assert (hole is None) == (whole[1] is None)
+    assert hole is None or (hole[0] == whole[1][0] and hole[1] >= whole[1][1])
     assert len(slabs.chunks(*_triangle_slabs(name), size)) > 1
 
 
