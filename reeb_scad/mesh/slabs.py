@@ -19,6 +19,12 @@ planes nothing changes, so:
 
 Regular nodes are left for :func:`~reeb_scad.graph.build_graph` to remove.
 
+A triangle is cut once for every slab it crosses, and a long one on a curved
+model crosses thousands.  So shells whose boxes do not meet are cut apart,
+each on its own critical heights (:func:`groups`), and each cut is made a run
+of slabs at a time (:func:`chunks`): memory stays bounded, and time grows
+with the parts cut.
+
 >>> from reeb_scad.mesh.meshing import mesh_boxes
 >>> import numpy as np
 >>> ring = np.array([[[0, 0, 0], [3, 1, 1]], [[0, 2, 0], [3, 3, 1]],
