@@ -107,34 +107,30 @@ def reeb_graph(
     Parameters
     ----------
     model : Model or array of shape (n, 2, 3)
-        The boxes: lower and upper corners.
+        The model, or boxes as their lower and upper corners.
     axis : {"x", "y", "z"} or {0, 1, 2}
         The height.
     domain : {"solid", "surface"}, optional
-        What a level set is: the cross-section of the solid, or its boundary
-        curves.  The method's own domain by default (see
-        :data:`~reeb_scad.methods.METHODS`).
+        What a level set is: the solid's cross-section, or its boundary curves.
+        By default the method's own (:data:`~reeb_scad.methods.METHODS`).
     method : {"auto", "sweep", "naive", "mesh"}
         ``auto``: the exact sweep where the model is boxes, else the mesh
         route (``graph.graph["route"]`` says which and why).  ``sweep``: the
         exact sweep (either domain); ``naive``: the paper's Algorithm 1
-        (solid); ``mesh``: the model meshed by manifold3d with OpenSCAD's
-        tessellation, then ascending paths (surface) or cross-sections
-        between critical heights (solid).
+        (solid); ``mesh``: meshed with OpenSCAD's tessellation, then ascending
+        paths (surface) or cross-sections between critical heights (solid).
     raw : bool
-        With ``method="mesh"``: keep the tie-broken graph, with its extra
-        saddle pairs at tied heights.
+        With ``method="mesh"``: keep the tie-broken graph (saddle pairs at ties).
     progress : callable, optional
         ``progress(done, total)``, called now and then during a long sweep.
 
     Returns
     -------
     networkx.MultiDiGraph
-        Arcs point upward.  Nodes carry ``height``, ``kind`` (min, max,
-        join, split, saddle), ``down``, ``up`` and a representative point
-        ``x, y, z``; ``graph.graph["warnings"]`` holds
-        :class:`~reeb_scad.errors.Diagnostic` objects for contacts through an
-        edge or corner only, where they leave two boxes apart.
+        Arcs point upward.  Nodes carry ``height``, ``kind`` (min, max, join,
+        split, saddle), ``down``, ``up`` and a point ``x, y, z``;
+        ``graph.graph["warnings"]`` holds :class:`~reeb_scad.errors.Diagnostic`
+        objects (boxes that touch only at an edge or corner, which stay apart).
 
     Examples
     --------
@@ -143,13 +139,10 @@ def reeb_graph(
     >>> frame = parse("cube([3, 1, 1]); translate([0, 0, 2]) cube([3, 1, 1]);"
     ...               "cube([1, 1, 3]); translate([2, 0, 0]) cube([1, 1, 3]);")
     >>> graph = reeb_graph(frame, "z")
-    >>> [(d["kind"], d["height"]) for _, d in graph.nodes(data=True)]
-    [('min', 0.0), ('split', 1.0), ('join', 2.0), ('max', 3.0)]
-    >>> graph.number_of_edges()
-    4
+    >>> [(d["kind"], d["height"]) for _, d in graph.nodes(data=True)], graph.number_of_edges()
+    ([('min', 0.0), ('split', 1.0), ('join', 2.0), ('max', 3.0)], 4)
 
-    Anything else is meshed as OpenSCAD tessellates it.  A ring lying flat:
-    its cross-sections are annuli (one arc), their boundaries two circles.
+    Anything else is meshed.  A flat ring: annuli (one arc), bounded by two circles.
 
     >>> ring = parse("rotate_extrude($fn=16) translate([2, 0]) circle(0.5, $fn=8);", "ring.scad")
     >>> solid, surface = reeb_graph(ring), reeb_graph(ring, domain="surface")
