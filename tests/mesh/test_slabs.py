@@ -16,6 +16,7 @@ from strategies import models, no_thin_contacts
 
 import reeb_scad
 from reeb_scad.api import mesh_reeb_graph, parse_tree
+from reeb_scad.connectivity import label_components, ranges
 from reeb_scad.graph import build_graph
 from reeb_scad.mesh.meshing import mesh_boxes, mesh_tree
 from reeb_scad.mesh.slabs import slab_graphs
@@ -152,6 +153,24 @@ def test_a_cut_made_a_run_of_slabs_at_a_time_is_the_same_cut(monkeypatch, name, 
     assert (hole is None) == (whole[1] is None)
     assert hole is None or (hole[0] == whole[1][0] and hole[1] >= whole[1][1])
     assert len(slabs.chunks(*_triangle_slabs(name), size)) > 1
+
+
+def test_a_cut_labels_no_more_than_a_run_of_parts_at_once(monkeypatch):
+    """The bound that keeps a cut's memory: every labelling is of one run's parts."""
+    from reeb_scad.mesh import slabs
+
+    sizes = []
+
+    def counting(n, pairs):
+        sizes.append(len(pairs))
+        return label_components(n, pairs)
+
+    monkeypatch.setattr(slabs, "PARTS_PER_CHUNK", 50)
+    monkeypatch.setattr(slabs, "label_components", counting)
+    low, high, count = _triangle_slabs("tilted cup")
+    widest = np.bincount(ranges(low, high - low), minlength=count).max()
+    slabs.slab_graphs(mesh_tree(parse_tree(CURVED["tilted cup"]).tree).mesh, 2)
+    assert len(sizes) > 4 and max(sizes[:-1]) <= 3 * (50 + widest) < sum(sizes[:-1]) / 2
 
 
 def _triangle_slabs(name):
