@@ -233,8 +233,37 @@ def weak_contacts(model: Model, axis: int) -> list:
 
 
 def contact_warnings(model: Model, axis: int) -> list[Diagnostic]:
-    """A warning for each edge or corner contact that leaves two boxes apart along ``axis``."""
-    return [_contact_warning(model, c, axis) for c in weak_contacts(model, axis)]
+    """A warning for each edge or corner contact that leaves two boxes apart along ``axis``.
+
+    A dense model has millions: each box's description and each height's text
+    is made once, and each warning from them.
+    """
+    sources, file, name = model.sources, model.file, AXES[axis]
+    other: dict[int, str] = {}
+    first: dict[int, str] = {}
+    at: dict[float, str] = {}
+    warnings = []
+    for contact in weak_contacts(model, axis):
+        a, b, height = contact.first, contact.second, contact.height
+        if (this := first.get(a)) is None:
+            this = first[a] = "this cube" if sources[a] is not None else model.describe_box(a)
+        if (that := other.get(b)) is None:
+            that = other[b] = model.describe_box(b)
+        if (level := at.get(height)) is None:
+            level = at[height] = f"{name}={height:g}"
+        warnings.append(
+            Diagnostic(
+                f"{this} and {that} touch only at {_WHERE[contact.dimension]}; at {level} "
+                "they are not connected (boxes connect through a shared face or volume, "
+                "not an edge or corner)",
+                sources[a],
+                file,
+            )
+        )
+    return warnings
+
+
+_WHERE = {0: "a corner", 1: "an edge"}
 
 
 def _boxes_only(model: Model, method: str) -> None:
@@ -298,23 +327,6 @@ def _mesh(subject, axis: int, domain: str, options: Options) -> MethodResult:
     if options.raw:
         return MethodResult(raw, axis, domain, "mesh-raw", diagnostics, keep_regular=True)
     return MethodResult(contract_flat_arcs(raw), axis, domain, "mesh", diagnostics)
-
-
-def _contact_warning(model: Model, contact, axis: int) -> Diagnostic:
-    where = "a corner" if contact.dimension == 0 else "an edge"
-    other = model.describe_box(contact.second)
-    first = (
-        "this cube"
-        if model.sources[contact.first] is not None
-        else model.describe_box(contact.first)
-    )
-    height = f"{AXES[axis]}={contact.height:g}"
-    return Diagnostic(
-        f"{first} and {other} touch only at {where}; at {height} they are not connected "
-        "(boxes connect through a shared face or volume, not an edge or corner)",
-        model.sources[contact.first],
-        model.file,
-    )
 
 
 def _naive_reason(model: Model, axis: int) -> str:
