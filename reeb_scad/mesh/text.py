@@ -1,14 +1,13 @@
 """``text()`` as OpenSCAD 2021.01 draws it: fontconfig finds the font, HarfBuzz places
-the glyphs, and fontTools reads their outlines.
+the glyphs, and FreeType loads their outlines.
 
-Measured against Debian's OpenSCAD 2021.01 with its default font, Liberation
-Sans (``fonts-liberation2``):
+Measured against Debian's OpenSCAD 2021.01, with its default font Liberation
+Sans (``fonts-liberation2``) and with DejaVu Sans:
 
-* the glyphs are drawn at a fixed size, as FreeType would draw them at
-  100000/64 points and 100 dpi: 2170 pixels an em (the font asks for whole
-  pixels an em), so an outline point is its font units times
-  ``2170 * 64 / units_per_em``, rounded to an integer (1/64 of a pixel), and
-  ``size / 100000`` model units a step: one em is ``1.3888 * size``;
+* the glyphs are loaded as OpenSCAD loads them: FreeType at 100000 26.6 units
+  (100000/64 points) and 100 dpi, ``FT_LOAD_DEFAULT``, so hinted where the
+  font hints at that size (DejaVu's points snap to whole pixels in y; Liberation
+  Sans turns its hinting off); one 26.6 unit is ``size / 100000`` model units;
 * advances and offsets are at the unrounded 2170.14 pixels an em, and the
   glyph boxes that align the text are out to whole pixels; both are scaled by
   a further 1000/1024;
@@ -35,8 +34,7 @@ from reeb_scad.mesh import tessellation
 from reeb_scad.values import to_float
 
 DEFAULT_FONT = "Liberation Sans"
-#: FreeType's 26.6 units an em: 100000 (26.6 points) at 100 dpi is 2170.14 pixels,
-#: rounded to whole pixels for fonts that ask (TrueType's head.flags bit 3).
+#: Pixels an em at the size OpenSCAD asks for: 100000/64 points at 100 dpi.
 PIXELS = 100000 * 100 / 72 / 64
 METRIC_SCALE = 1000 / 1024
 
@@ -94,31 +92,23 @@ def text_outline(node: Node):
 
 
 class _Font:
-    """A font file: its HarfBuzz face for shaping, its fontTools glyph set for outlines."""
+    """A font file: its HarfBuzz face for shaping, its FreeType face for outlines."""
 
     def __init__(self, path: str) -> None:
+        import freetype
         import uharfbuzz as hb
-        from fontTools.ttLib import TTFont
 
         self.path = path
-        self._tt = TTFont(path, fontNumber=0, lazy=True)
-        self.units_per_em = self._tt["head"].unitsPerEm
-        self._glyphs = self._tt.getGlyphSet()
-        self._order = self._tt.getGlyphOrder()
+        self._ft = freetype.Face(path)
+        self._ft.set_char_size(0, 100000, 100, 100)  # as OpenSCAD asks: 26.6 units, 100 dpi
+        self._hinted = freetype.FT_LOAD_DEFAULT
+        self.units_per_em = self._ft.units_per_EM
         self._hb = hb.Font(hb.Face(hb.Blob.from_file_path(path)))
-        whole = self._tt["head"].flags & 8  # whole pixels an em
-        pixels = round(PIXELS) if whole else PIXELS
-        self.step = pixels * 64 / self.units_per_em  # 26.6 steps a font unit
         # Placing (advances, offsets) is at the size asked for, not the rounded one.
         self.placing = PIXELS * 64 / self.units_per_em * METRIC_SCALE
 
-    def steps(self, units) -> np.ndarray:
-        """Font units in FreeType's 26.6 steps at the drawing size, rounded as it rounds."""
-        scaled = np.asarray(units, float) * self.step
-        return np.sign(scaled) * np.floor(np.abs(scaled) + 0.5)
-
     def shape(self, string: str, direction: str, script: str, language: str) -> list:
-        """(glyph name, x advance, y advance, x offset, y offset) in font units."""
+        """(glyph index, x advance, y advance, x offset, y offset) in font units."""
         import uharfbuzz as hb
 
         buffer = hb.Buffer()
@@ -133,69 +123,63 @@ class _Font:
             buffer.language = language
         hb.shape(self._hb, buffer, {})
         return [
-            (self._order[info.codepoint], p.x_advance, p.y_advance, p.x_offset, p.y_offset)
+            (info.codepoint, p.x_advance, p.y_advance, p.x_offset, p.y_offset)
             for info, p in zip(buffer.glyph_infos, buffer.glyph_positions)
         ]
 
-    def box(self, name: str):
-        """The glyph's box in 26.6 steps, out to whole pixels (``None`` for a blank)."""
-        from fontTools.pens.boundsPen import ControlBoundsPen
-
-        pen = ControlBoundsPen(self._glyphs)
-        self._glyphs[name].draw(pen)
-        if pen.bounds is None:
-            return None
-        low, high = self.steps(pen.bounds[:2]), self.steps(pen.bounds[2:])
-        return np.floor(low / 64) * 64, np.ceil(high / 64) * 64
+    def _outline(self, glyph: int):
+        """The glyph's outline as FreeType loads it for OpenSCAD: hinted, in 26.6 units."""
+        self._ft.load_glyph(glyph, self._hinted)
+        return self._ft.glyph.outline
 
     @functools.lru_cache(maxsize=4096)  # noqa: B019 - fonts live as long as the process
-    def contours(self, name: str, pieces: int) -> tuple[np.ndarray, ...]:
-        """The glyph's closed contours in 26.6 steps, curves cut into ``pieces`` each."""
-        from fontTools.pens.recordingPen import DecomposingRecordingPen
+    def box(self, glyph: int):
+        """The glyph's control box in 26.6 units, out to whole pixels (``None`` for a
+        blank), as ``FT_Glyph_Get_CBox`` with ``FT_GLYPH_BBOX_GRIDFIT`` gives it."""
+        points = np.array(self._outline(glyph).points, float).reshape(-1, 2)
+        if not len(points):
+            return None
+        return np.floor(points.min(axis=0) / 64) * 64, np.ceil(points.max(axis=0) / 64) * 64
 
-        pen = DecomposingRecordingPen(self._glyphs)
-        self._glyphs[name].draw(pen)
+    @functools.lru_cache(maxsize=4096)  # noqa: B019 - fonts live as long as the process
+    def contours(self, glyph: int, pieces: int) -> tuple[np.ndarray, ...]:
+        """The glyph's closed contours in 26.6 units, as ``FT_Outline_Decompose`` walks
+        them (implied on-curve points in its integer arithmetic), each curve cut into
+        ``pieces``."""
         steps = np.arange(1, pieces + 1) / pieces
-        found, points = [], []
-        for op, raw in pen.value:
-            args = [None if a is None else self.steps(a) for a in raw]
-            if op == "moveTo":
-                points = [np.array(args[0], float)]
-            elif op == "lineTo":
-                points.append(np.array(args[0], float))
-            elif op == "qCurveTo" and args[-1] is None:  # a contour of off-curve points only
-                controls = [np.array(a, float) for a in args[:-1]]
-                start = (controls[-1] + controls[0]) / 2
-                points = [start, *_quadratics(start, [*controls, start], steps)]
-            elif op == "qCurveTo":
-                points.extend(_quadratics(points[-1], [np.array(a, float) for a in args], steps))
-            elif op == "curveTo":
-                p0 = points[-1]
-                c1, c2, p1 = (np.array(a, float) for a in args)
-                for t in steps:
-                    u = 1 - t
-                    points.append(u**3 * p0 + 3 * u * u * t * c1 + 3 * u * t * t * c2 + t**3 * p1)
-            elif op in ("closePath", "endPath") and points:
-                if len(points) > 1 and np.array_equal(points[0], points[-1]):
-                    points.pop()
+        found: list[np.ndarray] = []
+        points: list[np.ndarray] = []
+
+        def close() -> None:
+            if len(points) > 1 and np.array_equal(points[0], points[-1]):
+                points.pop()
+            if points:
                 found.append(np.array(points))
-                points = []
+
+        def move_to(to, _):
+            close()
+            points.clear()
+            points.append(np.array([to.x, to.y], float))
+
+        def line_to(to, _):
+            points.append(np.array([to.x, to.y], float))
+
+        def conic_to(c, to, _):
+            p0, c1, p1 = points[-1], np.array([c.x, c.y], float), np.array([to.x, to.y], float)
+            points.extend((1 - t) ** 2 * p0 + 2 * (1 - t) * t * c1 + t * t * p1 for t in steps)
+
+        def cubic_to(c1, c2, to, _):
+            p0 = points[-1]
+            c1, c2 = np.array([c1.x, c1.y], float), np.array([c2.x, c2.y], float)
+            p1 = np.array([to.x, to.y], float)
+            points.extend(
+                (1 - t) ** 3 * p0 + 3 * (1 - t) ** 2 * t * c1 + 3 * (1 - t) * t * t * c2 + t**3 * p1
+                for t in steps
+            )
+
+        self._outline(glyph).decompose(None, move_to, line_to, conic_to, cubic_to)
+        close()
         return tuple(found)
-
-
-def _quadratics(start: np.ndarray, args: list[np.ndarray], steps: np.ndarray) -> list:
-    """Points along a TrueType run of quadratic segments (implied on-curve points between
-    consecutive off-curve ones)."""
-    out = []
-    p0 = start
-    controls, end = args[:-1], args[-1]
-    for i, c in enumerate(controls):
-        p1 = end if i == len(controls) - 1 else (c + controls[i + 1]) / 2
-        for t in steps:
-            u = 1 - t
-            out.append(u * u * p0 + 2 * u * t * c + t * t * p1)
-        p0 = p1
-    return out
 
 
 @functools.lru_cache(maxsize=64)

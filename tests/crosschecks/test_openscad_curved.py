@@ -150,6 +150,13 @@ PROGRAMS = {
         SAME,
     ),
     "small text": ('linear_extrude(1) text("H", size=1/3);', PLANAR),
+    # FreeType hints the outlines as OpenSCAD loads them: DejaVu's points snap to whole
+    # pixels in y (Liberation Sans turns its hinting off at this size).
+    "hinted font": ('linear_extrude(1) text("Reeb 8", font="DejaVu Sans", size=15);', PLANAR),
+    "missing glyphs": (  # no CJK in the font: each is its .notdef box, hinted
+        'linear_extrude(1) text("\u9806\u66a2", font="DejaVu Sans", size=15);',
+        PLANAR,
+    ),
     "aligned text": (
         'linear_extrude(1) text("Hg", halign="right", valign="bottom");',
         PLANAR,
