@@ -72,6 +72,10 @@ def openscad_export(path: Path, env: dict, limit: float, cache: Path | None, off
         row["openscad_why"] = next(
             (line for line in err.splitlines() if "top level" in line or "ERROR" in line), ""
         )
+    else:  # an export with errors: CGAL left out the parts it could not take
+        errors = [line for line in err.splitlines() if line.startswith("ERROR:")]
+        if errors:
+            row["openscad_errors"] = f"{errors[0]} ({len(errors)} in all)"
     if key is not None:
         cache.mkdir(parents=True, exist_ok=True)
         if exported:
@@ -166,6 +170,8 @@ def report(rows: list[dict], limit: float) -> str:
     odd = [r for r in meshed if not r.get("same")]
     for r in odd:
         what = r.get("why") or ("graphs differ" if r["ours"] == "graph" else r["ours"])
+        if r.get("openscad_errors") and r["ours"] == "graph":
+            what += f"; OpenSCAD's export left parts out: {r['openscad_errors']}"
         if r.get("same") is None and r["ours"] == "graph":
             what = f"OpenSCAD's mesh cannot be read: {r.get('their_mesh', '')}"
         lines.append(f"- `{r['name']}`: {what}")
