@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "corpus"
 sys.path.insert(0, str(ROOT / "tests"))
 
-from oracle import close_graphs  # noqa: E402
+from oracle import close_graphs, pruned  # noqa: E402
 
 
 def timed(command: list[str], env: dict, limit: float) -> tuple[float, int | None, str]:
@@ -113,6 +113,8 @@ def measure(name: str, env: dict, limit: float, cache: Path | None = None) -> di
                 heights = [d["height"] for _, d in other.nodes(data=True)] or [1.0]
                 tol = 1e-5 * max(1.0, max(abs(h) for h in heights))
                 row["same"] = close_graphs(graph, other, tol)
+                if not row["same"]:  # ties that OpenSCAD's 6 digits make or break
+                    row["same_pruned"] = close_graphs(pruned(graph, tol), pruned(other, tol), tol)
             else:  # our reader refused OpenSCAD's mesh (CGAL writes edges of 4 faces)
                 row["same"] = None
                 row["their_mesh"] = err.strip().splitlines()[-1].split("error: ")[-1] if err else ""
@@ -136,7 +138,9 @@ def report(rows: list[dict], limit: float) -> str:
         f"- of those {len(meshed)}, reeb-scad gives a graph of "
         f"{sum(r['ours'] == 'graph' for r in meshed)}, the same as the graph of OpenSCAD's mesh "
         f"for {sum(bool(r.get('same')) for r in meshed)} (OpenSCAD's own mesh is not a closed "
-        f"2-manifold for {sum(r.get('same', 0) is None for r in meshed)});",
+        f"2-manifold for {sum(r.get('same', 0) is None for r in meshed)}; another "
+        f"{sum(bool(r.get('same_pruned')) for r in meshed)} are the same once pairs of "
+        "critical points closer than 1e-5 of the size are cancelled);",
         f"- of all files, reeb-scad gives a graph of {sum(r['ours'] == 'graph' for r in rows)}.",
         "",
     ]
@@ -170,6 +174,11 @@ def report(rows: list[dict], limit: float) -> str:
     odd = [r for r in meshed if not r.get("same")]
     for r in odd:
         what = r.get("why") or ("graphs differ" if r["ours"] == "graph" else r["ours"])
+        if r.get("same_pruned"):
+            what = (
+                "graphs differ only by pairs of critical points closer than 1e-5 of the size "
+                "(the same once those are cancelled: ties that OpenSCAD's 6 digits make or break)"
+            )
         if r.get("openscad_errors") and r["ours"] == "graph":
             what += f"; OpenSCAD's export left parts out: {r['openscad_errors']}"
         if r.get("same") is None and r["ours"] == "graph":

@@ -127,3 +127,45 @@ def close_graphs(g1: nx.MultiDiGraph, g2: nx.MultiDiGraph, tol: float) -> bool:
         g2,
         node_match=lambda a, b: a["kind"] == b["kind"] and abs(a["height"] - b["height"]) <= tol,
     )
+
+
+def pruned(graph: nx.MultiDiGraph, tol: float) -> nx.MultiDiGraph:
+    """The graph with every leaf arc (a min or a max on a single arc) of height span at
+    most ``tol`` cut off, again until none is left, and the nodes left with one arc
+    below and one above spliced out; kinds as the degrees now say.
+
+    Two meshes of one model, one printed to 6 digits, may differ by such pairs
+    of critical points: a tie the rounding makes or breaks.
+    """
+    from reeb_scad.graph import node_kind
+
+    g = nx.MultiDiGraph(graph)
+    height = nx.get_node_attributes(g, "height")
+
+    def splice(node) -> None:
+        if g.in_degree(node) == 1 and g.out_degree(node) == 1:
+            [(below, _)], [(_, above)] = list(g.in_edges(node)), list(g.out_edges(node))
+            if below != node:
+                g.remove_node(node)
+                g.add_edge(below, above)
+
+    changed = True
+    while changed:
+        changed = False
+        for node in list(g):
+            if node not in g:
+                continue
+            down, up = g.in_degree(node), g.out_degree(node)
+            if down + up != 1:
+                continue
+            other = next(iter(g.successors(node) if up else g.predecessors(node)))
+            if other != node and abs(height[node] - height[other]) <= tol:
+                g.remove_node(node)
+                splice(other)
+                changed = True
+    for node in list(g):
+        if node in g:
+            splice(node)
+    for node in g:
+        g.nodes[node]["kind"] = node_kind(g.in_degree(node), g.out_degree(node))
+    return g

@@ -176,3 +176,19 @@ def test_edge_contact_apart_in_part_of_its_range_warns():
     graph = reeb_scad.reeb_graph(np.array(boxes, float))
     (warning,) = graph.graph["warnings"]
     assert "z=0.5" in str(warning)
+
+
+def test_pruning_cancels_only_pairs_closer_than_the_tolerance():
+    """The corpus report's second look: a min and a join 2.6e-6 apart (two cut meshes of
+    one ball) cancel; a real branch, or a loop, stays."""
+    import networkx as nx
+    from oracle import pruned
+
+    g = nx.MultiDiGraph()
+    for node, height in enumerate([0.0, 1e-6, 3.6e-6, 5.0, 6.0, 9.0]):
+        g.add_node(node, height=height)
+    g.add_edges_from([(0, 2), (1, 2), (2, 3), (3, 4), (3, 4), (4, 5)])
+    out = pruned(g, tol=1e-5)
+    assert sorted(d["kind"] for _, d in out.nodes(data=True)) == ["join", "max", "min", "split"]
+    assert out.number_of_edges() == 4  # min to split, the loop's two arcs, join to max
+    assert pruned(g, tol=1e-7).number_of_nodes() == 6
