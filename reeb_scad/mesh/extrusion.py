@@ -42,15 +42,16 @@ def linear(node: Node, shape, warn):
     if slices is not None:
         slices = max(int(to_float(slices)), 1)
     elif twist != 0:
-        r = float(np.sqrt(max((c**2).sum(axis=1).max() for c in contours)))
+        r_sqr = float(max((c * c).sum(axis=1).max() for c in contours))
+        uniform = float(scale[0]) if scale[0] == scale[1] else 1.0
         slices = tessellation.helix_slices(
-            r, height, twist, *tessellation.parameters(node), scale=float(scale.max())
+            r_sqr, height, twist, *tessellation.parameters(node), scale=uniform
         )
     elif scale[0] != scale[1]:
         points = np.concatenate(contours)
-        shift = float(np.sqrt((((scale - 1) * points) ** 2).sum(axis=1).max()))
+        delta_sqr = float(((points - points * scale) ** 2).sum(axis=1).max())
         fn, fs, _ = tessellation.parameters(node)
-        slices = tessellation.stretch_slices(shift, height, fn, fs)
+        slices = tessellation.stretch_slices(delta_sqr, height, fn, fs)
     else:
         slices = 1
     bottom = -height / 2 if node.param("center") else 0.0

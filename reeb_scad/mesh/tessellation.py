@@ -22,7 +22,7 @@ made here has the vertices OpenSCAD's has, and so the same critical heights:
 (30, 10, 3)
 >>> circle(2, 4).tolist()
 [[2.0, 0.0], [0.0, 2.0], [-2.0, -0.0], [-0.0, -2.0]]
->>> helix_slices(5, 1, 45, 0, 2, 12), helix_slices(0.5, 1, 360, 0, 2, 12)
+>>> helix_slices(25, 1, 45, 0, 2, 12), helix_slices(0.25, 1, 360, 0, 2, 12)
 (3, 3)
 """
 
@@ -55,52 +55,57 @@ def fragments(r: float, fn: float, fs: float, fa: float) -> int:
 
 
 def helix_slices(
-    r: float, h: float, twist: float, fn: float, fs: float, fa: float, scale: float = 1.0
+    r_sqr: float, h: float, twist: float, fn: float, fs: float, fa: float, scale: float = 1.0
 ) -> int:
-    """The slices of a twisted ``linear_extrude`` that gives none: at least 3 a turn,
-    else ``$fn`` a turn, else the fewer of one per ``$fa`` of twist and one per ``$fs``
-    along the helix that the profile's farthest point draws.  Scaled, that helix
-    narrows from ``r`` to ``r * scale`` (a scale above 1 counts as its inverse, as
-    OpenSCAD counts it).  Not reproduced: with ``0 < scale < 0.4`` OpenSCAD
-    often takes one slice more than this length gives (measured: a hexagon of
-    radius 5, height 1, a turn, scale 0.1: 11 slices, where the length gives 10).
+    """The slices of a twisted ``linear_extrude`` that gives none, as OpenSCAD's
+    ``Calc::get_helix_slices`` and ``get_conical_helix_slices`` count them: at least
+    3 a turn, else ``$fn`` a turn, else the fewer of one per ``$fa`` of twist and one
+    per ``$fs`` along the path of the profile's farthest point (``r_sqr``: its
+    squared distance from the axis).  ``scale``: the extrusion's, when it is the
+    same along x and y (else 1: OpenSCAD then counts a straight helix).  Scaled,
+    the path's length is OpenSCAD's: the flat Archimedes spiral's length and the
+    height as the sides of a right triangle (a scale above 1 counts as its inverse).
     """
     twist = abs(twist)
     least = max(int(math.ceil(twist / 120.0)), 1)
+    r = math.sqrt(r_sqr)
     if r < GRID_FINE or not math.isfinite(fn):
         return least
     if fn > 0:
         return max(int(math.ceil(twist / 360.0 * fn)), least)
     by_angle = int(math.ceil(twist / fa))
-    by_length = int(math.ceil(_conical_helix(r, h, twist, scale) / fs))
+    by_length = int(math.ceil(_helix_length(r_sqr, h, twist, scale) / fs))
     return max(min(by_angle, by_length), least)
 
 
-def _conical_helix(r: float, h: float, twist: float, scale: float) -> float:
-    """The length of the path a point at radius ``r`` takes up a twisted, scaled extrusion."""
-    if scale > 1:
-        scale = 1 / scale
-    turn = math.radians(twist)
-    shrink = r * (scale - 1)
-    if shrink == 0:
-        return math.hypot(r * turn, h)
-    # Simpson's rule: the integrand is smooth, 64 steps are exact to far below $fs.
-    steps = 64
-    total = 0.0
-    for i in range(steps + 1):
-        radius = r + shrink * i / steps
-        weight = 1 if i in (0, steps) else (4 if i % 2 else 2)
-        total += weight * math.sqrt((radius * turn) ** 2 + shrink**2 + h * h)
-    return total / (3 * steps)
+def _helix_length(r_sqr: float, h: float, twist: float, scale: float) -> float:
+    """The length OpenSCAD takes for the path of a point ``sqrt(r_sqr)`` from the axis."""
+    turn = twist * (math.pi / 180.0)
+    if scale == 1:
+        climb = h / turn
+        return turn * math.sqrt(r_sqr + climb * climb)
+    end = turn * scale / (scale - 1) if scale > 1 else turn / (1 - scale)
+    start = end - turn
+    a = math.sqrt(r_sqr) / end  # the spiral r = a * angle
+    flat = _archimedes(a, end) - _archimedes(a, start)
+    return math.sqrt(flat * flat + h * h)
 
 
-def stretch_slices(displacement: float, h: float, fn: float, fs: float) -> int:
+def _archimedes(a: float, angle: float) -> float:
+    """The length of the spiral ``r = a * angle`` from angle 0."""
+    return 0.5 * a * (angle * math.sqrt(1 + angle * angle) + math.asinh(angle))
+
+
+def stretch_slices(delta_sqr: float, h: float, fn: float, fs: float) -> int:
     """The slices of a ``linear_extrude`` scaled differently along x and y, with no twist
-    and no ``slices``: ``$fn`` when positive, else one per ``$fs`` along the longest
-    path a point of the profile takes (``displacement`` is its shift in the plane)."""
-    if math.isfinite(fn) and fn > 0:
+    and no ``slices``, as ``Calc::get_diagonal_slices`` counts them: ``$fn`` when
+    positive, else one per ``$fs`` along the longest path a point of the profile
+    takes (``delta_sqr``: the square of its largest shift in the plane)."""
+    if math.sqrt(delta_sqr) < GRID_FINE or not math.isfinite(fn):
+        return 1
+    if fn > 0:
         return max(int(fn), 1)
-    return max(int(math.ceil(math.sqrt(displacement * displacement + h * h) / fs)), 1)
+    return max(int(math.ceil(math.sqrt(delta_sqr + h * h) / fs)), 1)
 
 
 def revolve_segments(r: float, angle: float, fn: float, fs: float, fa: float) -> int:

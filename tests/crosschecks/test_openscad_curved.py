@@ -44,6 +44,17 @@ PROGRAMS = {
         "linear_extrude(height=3, twist=180, scale=0.5) square([2, 1], center=true);",
         SAME,
     ),
+    # Slices by $fs along OpenSCAD's path: a flat spiral and the height as a right
+    # triangle's sides (82 here, where the path's true length gives 83).
+    "twist, scale and $fs": (
+        "linear_extrude(height=30.05, twist=180, scale=0.1, $fs=1, $fa=1) circle(38, $fn=6);",
+        SAME,
+    ),
+    "twist, uneven scale and $fs": (  # OpenSCAD counts a straight helix
+        "linear_extrude(height=10, twist=200, scale=[0.5, 1.5], $fs=0.5, $fa=2)"
+        " square([4, 2], center=true);",
+        STRETCHED,
+    ),
     "twisted ring": (
         "linear_extrude(height=1, twist=-45) difference() { square(4, center=true);"
         " square(2, center=true); }",

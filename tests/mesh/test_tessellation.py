@@ -47,7 +47,7 @@ def test_fragments(r, fn, fs, fa, count):
     ],
 )
 def test_helix_slices(r, twist, fn, slices):
-    assert tessellation.helix_slices(r, 1, twist, fn, 2, 12) == slices
+    assert tessellation.helix_slices(r * r, 1, twist, fn, 2, 12) == slices
 
 
 @pytest.mark.parametrize(
@@ -56,7 +56,7 @@ def test_helix_slices(r, twist, fn, slices):
      (1, 2, 0, 0.1, 23)],
 )  # fmt: skip
 def test_stretch_slices(shift, h, fn, fs, slices):
-    assert tessellation.stretch_slices(shift, h, fn, fs) == slices
+    assert tessellation.stretch_slices(shift * shift, h, fn, fs) == slices
 
 
 @pytest.mark.parametrize(
@@ -88,8 +88,8 @@ def test_sphere_rings_and_cones():
     ("scale", "h", "twist", "slices"),
     [(0.5, 1, 360, 12), (0.7, 1, 360, 14), (1.5, 1, 360, 14), (2, 1, 360, 12), (3, 1, 360, 11),
      (0.4, 1, 360, 12), (0.5, 2, 360, 12), (0.5, 5, 360, 13), (0.5, 20, 360, 16),
-     (2, 1, 90, 4), (0.5, 1, 90, 4), (0, 1, 360, 9)],
+     (2, 1, 90, 4), (0.5, 1, 90, 4), (0, 1, 360, 9), (0.1, 1, 360, 10)],
 )  # fmt: skip
 def test_helix_slices_of_scaled_extrusions(scale, h, twist, slices):
     # A hexagon of radius 5: the helix narrows (a scale above 1 counts as its inverse).
-    assert tessellation.helix_slices(5, h, twist, 0, 2, 12, scale=scale) == slices
+    assert tessellation.helix_slices(25, h, twist, 0, 2, 12, scale=scale) == slices
