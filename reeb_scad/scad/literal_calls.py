@@ -35,6 +35,13 @@ _PIECES = re.compile(
     rf"|(?P<close>\)){_BLANKS}"
     rf"|(?P<end>;){_BLANKS}"
 )
+# The statement machine-written models repeat 10^5 times, ``translate([1, 2, 3])
+# cube([1, 1, 1]);``, read in one match (any other statement, piece by piece).
+_NAME = "[A-Za-z_][A-Za-z0-9_]*"
+_TWO_CALLS = re.compile(
+    rf"(?P<outer>{_NAME}){_BLANKS}\({_BLANKS}(?P<first>\[[^\]]*\]){_BLANKS}\){_BLANKS}"
+    rf"(?P<inner>{_NAME}){_BLANKS}\({_BLANKS}(?P<second>\[[^\]]*\]){_BLANKS}\){_BLANKS};{_BLANKS}"
+)
 
 
 class Reader(Protocol):
@@ -47,9 +54,7 @@ class Reader(Protocol):
     def literal_string(self, text: str, pos: SourcePos) -> ast.String: ...
 
 
-def decode_statements(
-    token: Token, file: str | None, reader: Reader
-) -> list[ast.ModuleCall]:
+def decode_statements(token: Token, file: str | None, reader: Reader) -> list[ast.ModuleCall]:
     """The statements of a ``CALL_CHAIN`` or ``CALL_RUN`` token, in order."""
     text = str(token)
     breaks = [m.start() for m in re.finditer("\n", text)]
@@ -65,9 +70,35 @@ def decode_statements(
         return SourcePos(file, line, offset - line_start + 1)
 
     statements: list[ast.ModuleCall] = []
+    module_call, argument_node = ast.ModuleCall, ast.Argument
+    vector, two_calls, end = reader.literal_vector, _TWO_CALLS.match, len(text)
+    at = 0
+    while at < end:
+        found = two_calls(text, at)
+        if found is None:
+            at = _one_statement(text, at, where, reader, statements)
+            continue
+        outer_pos = where(found.start("outer"))
+        first = vector(found.group("first"), where(found.start("first")))
+        inner_pos = where(found.start("inner"))
+        second = vector(found.group("second"), where(found.start("second")))
+        inner = module_call(
+            found.group("inner"), (argument_node(None, second, second.pos),), (), inner_pos
+        )
+        statements.append(
+            module_call(
+                found.group("outer"), (argument_node(None, first, first.pos),), (inner,), outer_pos
+            )
+        )
+        at = found.end()
+    return statements
+
+
+def _one_statement(text: str, at: int, where, reader: Reader, statements: list) -> int:
+    """Decode the statement at offset ``at`` piece by piece; the offset after it."""
     calls: list[tuple[str, list, SourcePos]] = []
     module_call, argument_node = ast.ModuleCall, ast.Argument
-    for piece in _PIECES.finditer(text):
+    for piece in _PIECES.finditer(text, at):
         kind = piece.lastgroup
         if kind == "head":
             calls.append((piece.group("head"), [], where(piece.start())))
@@ -79,7 +110,7 @@ def decode_statements(
                 children = () if statement is None else (statement,)
                 statement = module_call(name, tuple(arguments), children, pos)
             statements.append(statement)
-            calls = []
+            return piece.end()
         else:
             name = piece.group("name")
             name_pos = where(piece.start()) if name is not None else None
@@ -101,4 +132,4 @@ def decode_statements(
                 calls[-1][1].append(argument_node(None, value, value.pos))
             else:
                 calls[-1][1].append(argument_node(name, value, name_pos))
-    return statements
+    return len(text)

@@ -256,3 +256,21 @@ def test_plainly_bound_calls_evaluate_as_the_general_route_does(text):
 )
 def test_plainly_bound_call_cases(text):
     assert_same_evaluation(text)
+
+
+@st.composite
+def _two_vector_calls(draw):
+    """The statement generated models repeat, read in one match: two calls of one
+    vector each, with any blanks, some vectors empty, signed or nested in text."""
+    vector = draw(_literal().filter(lambda v: v.startswith("[")))
+    other = draw(_literal().filter(lambda v: v.startswith("[")))
+    b = [draw(_blank) for _ in range(9)]
+    return (
+        f"translate{b[0]}({b[1]}{vector}{b[2]}){b[3]}cube{b[4]}({b[5]}{other}{b[6]}){b[7]};{b[8]}"
+    )
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.one_of(_two_vector_calls(), _statement()), min_size=1, max_size=12))
+def test_two_vector_calls_build_what_the_general_rules_build(parts):
+    assert_same("\n".join(parts))
