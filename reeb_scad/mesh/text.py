@@ -8,9 +8,10 @@ Sans (``fonts-liberation2``) and with DejaVu Sans:
   (100000/64 points) and 100 dpi, ``FT_LOAD_DEFAULT``, so hinted where the
   font hints at that size (DejaVu's points snap to whole pixels in y; Liberation
   Sans turns its hinting off); one 26.6 unit is ``size / 100000`` model units;
-* advances and offsets are at the unrounded 2170.14 pixels an em, and the
-  glyph boxes that align the text are out to whole pixels; both are scaled by
-  a further 1000/1024;
+* HarfBuzz places the glyphs as ``hb_ft_font_create`` sets it up over that
+  face: at FreeType's unrounded 2170.14 pixels an em, each advance FreeType's
+  unhinted one rounded to 26.6 units; the glyph boxes that align the text are
+  out to whole pixels; both are scaled by a further 1000/1024;
 * each quadratic (or cubic) segment of an outline is cut into
   ``max(n // 8 + 1, 2)`` pieces at equal steps of its parameter, where ``n``
   is the fragments of a circle of radius ``size`` (``$fn``, ``$fa``, ``$fs``);
@@ -34,8 +35,6 @@ from reeb_scad.mesh import tessellation
 from reeb_scad.values import to_float
 
 DEFAULT_FONT = "Liberation Sans"
-#: Pixels an em at the size OpenSCAD asks for: 100000/64 points at 100 dpi.
-PIXELS = 100000 * 100 / 72 / 64
 METRIC_SCALE = 1000 / 1024
 
 
@@ -103,12 +102,30 @@ class _Font:
         self._ft.set_char_size(0, 100000, 100, 100)  # as OpenSCAD asks: 26.6 units, 100 dpi
         self._hinted = freetype.FT_LOAD_DEFAULT
         self.units_per_em = self._ft.units_per_EM
-        self._hb = hb.Font(hb.Face(hb.Blob.from_file_path(path)))
-        # Placing (advances, offsets) is at the size asked for, not the rounded one.
-        self.placing = PIXELS * 64 / self.units_per_em * METRIC_SCALE
+        # HarfBuzz places the glyphs as hb_ft_font_create sets it up over this face:
+        # its scale from FreeType's, and FreeType's unhinted advances rounded to 26.6.
+        self._unhinted = freetype.FT_LOAD_DEFAULT | freetype.FT_LOAD_NO_HINTING
+        self._vertical = self._unhinted | freetype.FT_LOAD_VERTICAL_LAYOUT
+        size = self._ft.size
+        self._hb = hb.Font(hb.Font(hb.Face(hb.Blob.from_file_path(path))))
+        self._hb.scale = tuple(
+            (scale * self.units_per_em + (1 << 15)) >> 16 for scale in (size.x_scale, size.y_scale)
+        )
+        funcs = hb.FontFuncs()
+        funcs.set_glyph_h_advance_func(self._h_advance, None)
+        funcs.set_glyph_v_advance_func(self._v_advance, None)
+        self._hb.funcs = funcs
+        #: Placing (advances and offsets, in 26.6 units) to model units a unit of size.
+        self.placing = METRIC_SCALE
+
+    def _h_advance(self, font, glyph: int, data) -> int:
+        return (self._ft.get_advance(glyph, self._unhinted) + (1 << 9)) >> 10
+
+    def _v_advance(self, font, glyph: int, data) -> int:
+        return (-self._ft.get_advance(glyph, self._vertical) + (1 << 9)) >> 10
 
     def shape(self, string: str, direction: str, script: str, language: str) -> list:
-        """(glyph index, x advance, y advance, x offset, y offset) in font units."""
+        """(glyph index, x advance, y advance, x offset, y offset) in 26.6 units."""
         import uharfbuzz as hb
 
         buffer = hb.Buffer()

@@ -393,3 +393,19 @@ def test_fragments_of_a_tiny_circle_match():
     assert math.isclose(
         mesh_tree(parse_tree("sphere(1, $fn=8);").tree).volume, 3.2290, rel_tol=1e-4
     )
+
+
+def test_glyphs_are_placed_where_openscad_places_them(tmp_path):
+    """Right-aligned, the last glyphs sit near 0, where OpenSCAD's 6 digits are fine,
+    after the advances and kerning of all the others: each rounded to FreeType's
+    26.6 units as HarfBuzz over FreeType rounds it (left unrounded, these points
+    are 2.7 times the bound off)."""
+    source = 'linear_extrude(1) text("WAVE To AV Ty WAVE To AV Ty", size=2, halign="right");'
+    done, off = export(source, tmp_path, ".off")
+    assert done.returncode == 0, done.stderr
+    theirs = load_mesh(off).vertices[:, :2]
+    ours = mesh_tree(parse_tree(source).tree).mesh.vertices[:, :2]
+    nearest = theirs[np.argmin(((ours[:, None] - theirs[None]) ** 2).sum(axis=2), axis=1)]
+    # Half of the sixth digit OpenSCAD prints, and two steps of Clipper's 2^-16 grid.
+    digit = 0.5 * 10.0 ** (np.floor(np.log10(np.maximum(np.abs(nearest), 1e-300))) - 5)
+    assert (np.abs(ours - nearest) <= digit + 2.0**-15).all()
