@@ -16,7 +16,7 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from openscad import export, openscad
-from oracle import close_graphs
+from oracle import close_graphs, pruned
 from peers import cereeberus_graph
 
 from reeb_scad.api import mesh_reeb_graph, parse_tree
@@ -264,6 +264,10 @@ def check_against_openscad(source: str, kind: str, workdir) -> None:
                 # OpenSCAD's 6 digits can make heights 5e-5 apart one height, and a
                 # tie changes the nodes: then ours, printed so, must have its graph.
                 mine = mesh_reeb_graph(printed, axis, domain=domain)
+            if not close_graphs(mine, other, tol):
+                # Or they leave a sliver a millionth thick where a cut ends (a split
+                # and a max 1e-6 apart): pairs closer than the print are not compared.
+                mine, other = pruned(mine, tol), pruned(other, tol)
             assert close_graphs(mine, other, tol), (axis, domain, _describe(mine), _describe(other))
 
 
