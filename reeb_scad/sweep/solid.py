@@ -29,8 +29,10 @@ from reeb_scad.contacts import Contacts, adjacency, touching_pairs
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.events import Events, add_lone_boxes
+from reeb_scad.sweep.level_groups import crowded_level_groups
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
+CROWDED = 256  # boxes starting at one height from which numpy finds the level components
 
 
 @dataclass
@@ -191,6 +193,7 @@ class _Sweep:
     def __init__(self, boxes, pairs, dims, axis: int, original: list[int]) -> None:
         indptr, neighbours = adjacency(len(boxes), pairs[dims >= 2])
         self.state = _State(len(boxes), indptr.tolist(), neighbours.tolist())
+        self.indptr, self.neighbours = indptr, neighbours  # for crowded heights
         self.events = Events.of(boxes, axis)
         self.weak = _weak_queries(pairs[dims < 2], dims[dims < 2], boxes, axis, self.events)
         self.centre = (boxes[:, 0, :] + boxes[:, 1, :]) / 2
@@ -293,6 +296,8 @@ class _Sweep:
         label, active, ptr, nb = state.label, state.active, state.ptr, state.nb
         for box in starts:
             starting[box] = 1
+        if len(starts) >= CROWDED:
+            return self._crowded_level_groups(k, height, starts, ends)
         keys = UnionFind()
         find, absorb = keys.find, keys.absorb
         witness: dict[int, int] = {}
@@ -323,6 +328,18 @@ class _Sweep:
             for members in keys.to_sets()
         ]
         return groups, witness
+
+    def _crowded_level_groups(self, k: int, height: float, starts, ends):
+        """:meth:`_level_groups` with numpy, for a height where many boxes start."""
+        state, queries = self.state, self.weak.at_height.get(k, [])
+        found = crowded_level_groups(
+            starts, ends, state.label, state.active, self.starting,
+            self.indptr, self.neighbours, queries,
+        )  # fmt: skip
+        for index in found.apart:
+            first, second, dim = queries[index]
+            self.found_weak.append(WeakContact(first, second, dim, height))
+        return [_Group(labels, new) for labels, new in found.groups], found.witness
 
     def _settle(self, group: _Group, height: float, step: Step | None) -> None:
         """Split what lost boxes; make a node wherever the group is not regular."""

@@ -94,3 +94,54 @@ def test_many_separate_cubes():
     boxes = np.array([[[3 * i, 0, 0], [3 * i + 1, 1, 1]] for i in range(50)], float)
     graph = reeb_scad.reeb_graph(boxes)
     assert graph.number_of_nodes() == 100 and graph.number_of_edges() == 50
+
+
+# -- crowded heights: the level components found with numpy ------------------------------------
+
+
+def _swept(boxes, axis, crowded):
+    from reeb_scad.sweep import solid
+
+    saved, solid.CROWDED = solid.CROWDED, crowded
+    try:
+        return solid.sweep_solid(boxes, axis)
+    finally:
+        solid.CROWDED = saved
+
+
+@settings(max_examples=300)
+@given(models("integer", max_boxes=14), AXIS)
+def test_crowded_heights_build_the_graph_node_for_node(boxes, axis):
+    """Every height taken as crowded gives the union-find's graph, same numbering,
+    and the same edge and corner contacts in the same order."""
+    one, other = _swept(boxes, axis, 10**9), _swept(boxes, axis, 1)
+    for name in ("heights", "points", "arcs"):
+        assert np.array_equal(getattr(one.graph, name), getattr(other.graph, name)), name
+    assert [vars(c) for c in one.weak_contacts] == [vars(c) for c in other.weak_contacts]
+
+
+@settings(max_examples=200)
+@given(models("half", max_boxes=10), AXIS)
+def test_crowded_heights_match_oracle(boxes, axis):
+    from reeb_scad.sweep import solid
+
+    saved, solid.CROWDED = solid.CROWDED, 1
+    try:
+        _agree(boxes, axis)
+    finally:
+        solid.CROWDED = saved
+
+
+def test_a_voxel_layer_is_crowded_and_keeps_its_edge_contacts():
+    """A checkerboard of 40 x 40 cubes on one layer: 800 cubes start at z = 0, each
+    touching its diagonal neighbours along an edge only, and a lid joins them all."""
+    cells = [(x, y) for x in range(40) for y in range(40) if (x + y) % 2 == 0]
+    layer = [[[x, y, 0], [x + 1, y + 1, 1]] for x, y in cells]
+    boxes = np.array([*layer, [[0, 0, 1], [40, 40, 2]]], float)
+    from reeb_scad.sweep import solid
+
+    assert len(cells) >= solid.CROWDED
+    crowded, plain = _swept(boxes, 2, solid.CROWDED), _swept(boxes, 2, 10**9)
+    assert np.array_equal(crowded.graph.arcs, plain.graph.arcs)
+    assert len(crowded.weak_contacts) == len(plain.weak_contacts) > 1000
+    assert (len(crowded.graph.heights), len(crowded.graph.arcs)) == (802, 801)

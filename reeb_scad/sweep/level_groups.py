@@ -1,0 +1,131 @@
+"""The level components at a crowded critical height, found with numpy.
+
+At a height where thousands of boxes start at once (every layer of a voxel
+model), the solid sweep's union-find over Python dictionaries costs several
+microseconds a contact.  :func:`crowded_level_groups` finds the same level
+components with array operations and returns them in the very order the
+union-find gives them (sets ordered by their first key, keys by first use),
+so the graph built from them is the same, node for node.
+
+A key is a label (``>= 0``, a component below that the height touches) or
+``-1 - box`` for a box starting there.  The keys are, in order of first use:
+the labels of the ending boxes, then for each starting box its own key
+followed by the keys of its neighbours that are active or starting.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from reeb_scad.connectivity import label_components, ranges
+
+
+@dataclass
+class LevelGroups:
+    """The level components at one height, and what the sweep needs besides.
+
+    ``groups`` holds, per component in order, the labels it touches and the
+    boxes starting in it; ``witness`` a box of each touched label;
+    ``apart`` the indices of the edge and corner queries whose boxes are in
+    different level components.
+    """
+
+    groups: list[tuple[list[int], list[int]]]
+    witness: dict[int, int]
+    apart: list[int]
+
+
+def crowded_level_groups(
+    starts: list[int],
+    ends: list[int],
+    label: list[int],
+    active: bytearray,
+    starting: bytearray,
+    indptr: np.ndarray,
+    neighbours: np.ndarray,
+    queries: list[tuple[int, int, int]],
+) -> LevelGroups:
+    """The level components of the boxes ``starts`` and the labels they and ``ends`` touch.
+
+    ``label`` and ``active`` are the sweep's per-box state (starting boxes
+    not active yet), ``starting`` flags the boxes in ``starts``, and
+    ``indptr``, ``neighbours`` the face and volume contacts (CSR).  ``queries``
+    are the edge and corner contacts ``(first, second, dimension)`` meeting
+    at this height.
+    """
+    begin = np.asarray(starts, np.int64)
+    counts = indptr[begin + 1] - indptr[begin]
+    other = neighbours[ranges(indptr[begin], counts)]
+    owner = np.repeat(np.arange(len(begin)), counts)
+    is_active = np.frombuffer(active, np.uint8)[other] != 0
+    kept = is_active | (np.frombuffer(starting, np.uint8)[other] != 0)
+    touched = other[is_active]
+    touched_labels = np.asarray([label[box] for box in touched.tolist()], np.int64)
+    key = -1 - other
+    key[is_active] = touched_labels
+    key, owner = key[kept], owner[kept]
+    ended_labels = np.asarray([label[box] for box in ends], np.int64)
+
+    # The sequence of keys in order of use: each start, then its neighbours' keys.
+    block = 1 + np.bincount(owner, minlength=len(begin))
+    own_at = np.cumsum(block) - block
+    sequence = np.empty(int(block.sum()), np.int64)
+    sequence[own_at] = -1 - begin
+    neighbour_at = own_at[owner] + 1 + ranges(np.zeros(len(begin), np.int64), block - 1)
+    sequence[neighbour_at] = key
+    sequence = np.concatenate([ended_labels, sequence])
+    shift = len(ended_labels)
+    keys, first_use, node = np.unique(sequence, return_index=True, return_inverse=True)
+    node = node.ravel()
+    joins = np.stack([node[own_at[owner] + shift], node[neighbour_at + shift]], axis=1)
+    component = label_components(len(keys), joins)
+
+    groups = _ordered_groups(keys, first_use, component)
+    boxes = np.concatenate([np.asarray(ends, np.int64), touched])
+    labels = np.concatenate([ended_labels, touched_labels])
+    found, at = np.unique(labels, return_index=True)
+    witness = dict(zip(found.tolist(), boxes[at].tolist()))
+    return LevelGroups(groups, witness, _apart(queries, label, active, keys, component))
+
+
+def _ordered_groups(keys: np.ndarray, first_use: np.ndarray, component: np.ndarray):
+    """Components in order of their first key's use, each as (labels, new boxes)."""
+    by_use = np.argsort(first_use, kind="stable")
+    comp = component[by_use]
+    _, first_of = np.unique(comp, return_index=True)
+    rank = np.empty(len(first_of), np.int64)
+    rank[np.argsort(first_of, kind="stable")] = np.arange(len(first_of))
+    # Within a component, labels first and then new boxes, each in order of use.
+    is_box = keys[by_use] < 0
+    order = np.lexsort((is_box, rank[comp]))
+    ordered = keys[by_use][order]
+    ordered_rank = rank[comp][order]
+    cuts = np.flatnonzero(np.diff(ordered_rank)) + 1
+    edges = np.concatenate([[0], cuts, [len(ordered)]]).tolist()
+    boxes_from = np.searchsorted(
+        ordered_rank * 2 + (ordered < 0), np.arange(len(first_of)) * 2 + 1
+    ).tolist()
+    values = np.where(ordered < 0, -1 - ordered, ordered).tolist()
+    return [
+        (values[lo:mid], values[mid:hi])
+        for lo, mid, hi in zip(edges[:-1], boxes_from, edges[1:])
+    ]
+
+
+def _apart(queries, label, active, keys: np.ndarray, component: np.ndarray) -> list[int]:
+    """The queries whose two boxes are in different level components (or not keys)."""
+    if not queries:
+        return []
+    pairs = np.asarray([(first, second) for first, second, _ in queries], np.int64)
+    flags = np.frombuffer(active, np.uint8)[pairs] != 0
+    query_key = -1 - pairs
+    labelled = pairs[flags].tolist()
+    query_key[flags] = np.asarray([label[box] for box in labelled], np.int64)
+    same_label = flags.all(axis=1) & (query_key[:, 0] == query_key[:, 1])
+    at = np.minimum(np.searchsorted(keys, query_key), len(keys) - 1)
+    known = keys[at] == query_key
+    # A key the height does not touch is a component of its own.
+    where = np.where(known, component[at], -1 - np.arange(2 * len(pairs)).reshape(-1, 2))
+    return np.flatnonzero(~same_label & (where[:, 0] != where[:, 1])).tolist()
