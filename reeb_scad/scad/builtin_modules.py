@@ -312,6 +312,44 @@ def translate(interpreter, call, scope):
     return _transform(call, translation(_translation(interpreter, call, bound.get("v"))), children)
 
 
+def literal_translated_cube(call, scope: Scope) -> Node | None:
+    """``translate([x, y, z]) cube([a, b, c]);`` of number literals, built directly.
+
+    The statement machine-written models repeat 10^6 times; its nodes are
+    what :func:`translate` and :func:`cube` make of it (neither can warn on
+    such literals).  ``None`` for any other statement, or where a user
+    module named ``translate`` or ``cube`` is in scope.
+    """
+    if not PLAIN_ARGUMENTS or len(call.arguments) != 1 or len(call.children) != 1:
+        return None
+    child = call.children[0]
+    shift = call.arguments[0]
+    if (
+        type(child) is not ast.ModuleCall
+        or child.name != "cube"
+        or child.children
+        or len(child.arguments) != 1
+        or shift.name is not None
+        or type(shift.value) is not ast.NumberVector
+        or len(shift.value.values) not in (2, 3)
+    ):
+        return None
+    size = child.arguments[0]
+    if (
+        size.name is not None
+        or type(size.value) is not ast.NumberVector
+        or len(size.value.values) != 3
+        or scope.module("translate") is not None
+        or scope.module("cube") is not None
+    ):
+        return None
+    moved = shift.value.values
+    if len(moved) == 2:
+        moved = (moved[0], moved[1], 0)
+    box = Node("cube", (("size", size.value.values), ("center", False)), (), child.pos, "cube")
+    return Node("multmatrix", (("m", translation(moved)),), (box,), call.pos, "translate")
+
+
 def _translation(interpreter, call, value):
     if type(value) is tuple and len(value) == 2:
         if all(v.is_number(c) for c in value):

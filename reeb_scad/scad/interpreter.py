@@ -24,7 +24,7 @@ from reeb_scad.csg.tree import Node
 from reeb_scad.errors import Diagnostic, ScadRuntimeError, SourcePos
 from reeb_scad.scad import ast
 from reeb_scad.scad.builtin_functions import FUNCTIONS
-from reeb_scad.scad.builtin_modules import MODULES
+from reeb_scad.scad.builtin_modules import MODULES, literal_translated_cube
 from reeb_scad.scad.expressions import MAX_MODULE_DEPTH, Expressions
 from reeb_scad.scad.libraries import Libraries
 from reeb_scad.scad.scope import CHILDREN, Scope
@@ -138,7 +138,12 @@ class Interpreter(Expressions):
     def instantiate_all(self, statements, scope: Scope) -> list[Node]:
         nodes = []
         for statement in statements:
-            node = self.instantiate(statement, scope)
+            if (
+                type(statement) is not ast.ModuleCall
+                or statement.name != "translate"
+                or (node := literal_translated_cube(statement, scope)) is None
+            ):
+                node = self.instantiate(statement, scope)
             if node is not None:
                 nodes.append(node)
         return nodes

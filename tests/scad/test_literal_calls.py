@@ -252,6 +252,15 @@ def test_plainly_bound_calls_evaluate_as_the_general_route_does(text):
         "cube(size = 1, 2); cube(center = true, 2); cube(1, size = 2); cube(undef, true);",
         "v = [1, 2, 3]; for (i = [0:2]) translate(v * i) cube(v[i], center = i == 1);",
         "translate([1, 2, 3]) cube(1, undef_name = 2); translate(echo(\"x\") [1, 2, 3]) cube();",
+        # the literal statement built directly, and its near misses
+        "translate([1, 2]) cube([1, 2, 3]); translate([1, 2, 3, 4]) cube([1, 1, 1]);",
+        "translate([1, 2, 3]) cube([1, 2]); translate([1, 2, 3]) cube([0, -1, 2.5]);",
+        "translate([1e400, 0, 0]) cube([1, 1, 1]); translate([1, 2, 3]) cube([1, 1, 1e400]);",
+        "translate([1, 2, 3]) cube([1, 1, 1]) cube(1); translate([1, 2, 3]) #cube([1, 1, 1]);",
+        "module m() translate([1, 2, 3]) cube([1, 1, 1]); module cube(s) echo(s); m();",
+        "module m() { module translate(v) echo(v); translate([1, 2, 3]) cube([1, 1, 1]); } m();",
+        "translate(v = [1, 2, 3]) cube([1, 1, 1]); translate([1, 2, 3]) cube(size = [1, 1, 1]);",
+        "translate([-0.1, .5, 1e-3]) cube([0.2, 1E2, 3]); %translate([1, 2, 3]) cube([1, 1, 1]);",
     ],
 )
 def test_plainly_bound_call_cases(text):
