@@ -177,9 +177,7 @@ class Affine:
         (So that a translated cube's corners are summed as OpenSCAD sums them.)
         """
         if self.unit:
-            sx, sy, sz = self.shift
-            x, y, z = _plus(lower[0], sx), _plus(lower[1], sy), _plus(lower[2], sz)
-            return (x, y, z, _plus(x, size[0]), _plus(y, size[1]), _plus(z, size[2]))
+            return _shifted_cube(self.shift, lower, size)
         near, far = [], []
         for f, a, s in zip(self.factor, self.axis, self.shift):
             one = _plus(_times(f, lower[a]), s)
@@ -187,6 +185,13 @@ class Affine:
             near.append(one if f > 0 else two)
             far.append(two if f > 0 else one)
         return (*near, *far)
+
+
+def _shifted_cube(shift: tuple, lower: tuple, size: tuple) -> tuple:
+    """The box at ``lower`` with ``size``, moved by ``shift``, as :meth:`Affine.cube` makes it."""
+    sx, sy, sz = shift
+    x, y, z = _plus(lower[0], sx), _plus(lower[1], sy), _plus(lower[2], sz)
+    return (x, y, z, _plus(x, size[0]), _plus(y, size[1]), _plus(z, size[2]))
 
 
 def _finite(*numbers) -> bool:
@@ -295,16 +300,19 @@ class _Builder:
             and last == (0, 0, 0, 1)
             and _finite(x, y, z)
         ):  # a translation, the common case
+            children = node.children
             if affine.unit:
                 sx, sy, sz = affine.shift
-                moved = Affine.translation((_plus(x, sx), _plus(y, sy), _plus(z, sz)))
+                shift = (_plus(x, sx), _plus(y, sy), _plus(z, sz))
+                if len(children) == 1 and children[0].name == "cube" and not children[0].modifier:
+                    return self._cube(children[0], shift=shift)  # translate(...) cube(...)
+                moved = Affine.translation(shift)
             else:
                 shift = tuple(
                     _plus(_times(f, m[a][3]), s)
                     for f, a, s in zip(affine.factor, affine.axis, affine.shift)
                 )
                 moved = Affine(affine.axis, affine.factor, shift)
-            children = node.children
             if len(children) == 1 and children[0].name == "cube" and not children[0].modifier:
                 return self._cube(children[0], moved)  # translate(...) cube(...): no union
             return self._many("union", node, moved)
@@ -334,7 +342,8 @@ class _Builder:
             return None
         return self._many("union", node, affine.then(local))
 
-    def _cube(self, node: Node, affine: Affine):
+    def _cube(self, node: Node, affine: Affine | None = None, shift: tuple | None = None):
+        """A cube's box under ``affine``, or moved by ``shift`` (a translation's, known)."""
         params = node.params
         if len(params) == 2 and params[0][0] == "size" and params[1][0] == "center":
             size, center = params[0][1], params[1][1]  # as the interpreter makes them
@@ -350,7 +359,9 @@ class _Builder:
             )
             return ("empty",)
         lower = tuple(divide(-s, 2) for s in size) if center else (0, 0, 0)
-        return self._add(affine.cube(lower, size), node.pos)
+        if shift is None:
+            return self._add(affine.cube(lower, size), node.pos)
+        return self._add(_shifted_cube(shift, lower, size), node.pos)
 
     def _add(self, corners: tuple, source: SourcePos | None):
         self.corners.append(corners)
