@@ -114,10 +114,36 @@ class OutputFileError(ReebScadError):
 MAX_MESSAGE = 400
 
 
-def _format(pos: SourcePos | None, file: str | None, severity: str, message: str) -> str:
+def warning_lines(diagnostics) -> list[str]:
+    """``str()`` of each diagnostic, for millions at once: each position's text is made once.
+
+    >>> at = SourcePos("m.scad", 3, 7)
+    >>> warning_lines([Diagnostic("one", at), Diagnostic("two", at), Diagnostic("three")])
+    ['m.scad:3:7: warning: one', 'm.scad:3:7: warning: two', '<input>: warning: three']
+    """
+    wheres: dict[int, str] = {}  # by the position object's id: warnings share positions
+    lines = []
+    for diagnostic in diagnostics:
+        pos, message = diagnostic.pos, diagnostic.message
+        if pos is None or len(message) > MAX_MESSAGE:
+            lines.append(str(diagnostic))
+            continue
+        where = wheres.get(id(pos))
+        if where is None:
+            where = wheres[id(pos)] = _where(pos, None)
+        lines.append(f"{where}: warning: {message}")
+    return lines
+
+
+def _where(pos: SourcePos | None, file: str | None) -> str:
     where = str(pos) if pos is not None else (file or "<input>")
     if len(where) > MAX_MESSAGE:
         where = where[: MAX_MESSAGE // 2] + " ... " + where[-MAX_MESSAGE // 4 :]
+    return where
+
+
+def _format(pos: SourcePos | None, file: str | None, severity: str, message: str) -> str:
+    where = _where(pos, file)
     if len(message) > MAX_MESSAGE:
         head, tail = message[: MAX_MESSAGE // 2], message[-MAX_MESSAGE // 2 :]
         message = f"{head} ... ({len(message) - MAX_MESSAGE} characters) ... {tail}"

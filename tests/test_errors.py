@@ -55,3 +55,18 @@ def test_diagnostics_print_as_warnings_or_strict_errors():
     assert str(warning) == "m.scad:2:5: warning: cube has no volume"
     assert warning.as_error() == "m.scad:2:5: error: cube has no volume [--strict]"
     assert str(Diagnostic("no position", file="m.scad")) == "m.scad: warning: no position"
+
+
+def test_warning_lines_are_the_lines_each_diagnostic_prints():
+    """Shared positions, no position, a file only, long messages and long file names."""
+    from reeb_scad.errors import MAX_MESSAGE, warning_lines
+
+    short, long_name = SourcePos("m.scad", 3, 7), SourcePos("d/" * MAX_MESSAGE + "m.scad", 1, 2)
+    diagnostics = [
+        Diagnostic(message, pos, file)
+        for pos in (short, long_name, None, SourcePos(None, 5, 1))
+        for file in (None, "other.scad")
+        for message in ("one", "x" * (MAX_MESSAGE + 1), "é" * MAX_MESSAGE, "")
+    ]
+    diagnostics += diagnostics[:5]
+    assert warning_lines(diagnostics) == [str(d) for d in diagnostics]

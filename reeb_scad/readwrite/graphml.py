@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 
+from reeb_scad.errors import Diagnostic, warning_lines
 from reeb_scad.graph import as_networkx
 from reeb_scad.readwrite.writer import Writer
 
@@ -16,6 +17,8 @@ def to_graphml(graph, picture=None) -> bytes:
     copy = as_networkx(graph).copy()
     for key, value in list(copy.graph.items()):
         if isinstance(value, (list, tuple)):
+            if value and all(type(item) is Diagnostic for item in value):
+                value = warning_lines(value)
             copy.graph[key] = "\n".join(map(str, value))
     buffer = io.BytesIO()
     nx.write_graphml(copy, buffer)

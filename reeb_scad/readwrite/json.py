@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import TYPE_CHECKING
 
-from reeb_scad.errors import Diagnostic
+from reeb_scad.errors import Diagnostic, warning_lines
 from reeb_scad.readwrite.writer import Writer
 
 if TYPE_CHECKING:
@@ -150,6 +150,8 @@ def _one_per_line(items: list, encode, indent: str) -> list[str]:
 def _plain(value):
     """Diagnostics as the lines they print, in lists too."""
     if isinstance(value, list):
+        if value and all(type(item) is Diagnostic for item in value):
+            return warning_lines(value)
         return [
             str(item) if type(item) is Diagnostic else _plain(item) if type(item) is list else item
             for item in value
