@@ -74,13 +74,11 @@ class Boxes:
         flat = boxes.reshape(-1, 6)
         if self.rounded is not None:
             flat[:] = self.rounded
-        for row, corners in enumerate(self.corners if self.rounded is None else ()):
-            try:
-                flat[row] = [float(c) for c in corners]  # the one rounding
+        elif count:
+            try:  # the one rounding: numpy takes float() of each, ints and Fractions alike
+                flat[:] = np.array(self.corners, dtype=np.float64)
             except OverflowError:
-                raise BadValueError(
-                    "cube coordinates overflow a double", self.sources[row]
-                ) from None
+                self._overflow(flat)
         if not np.isfinite(boxes).all():
             row = int(np.nonzero(~np.isfinite(flat).all(axis=1))[0][0])
             raise BadValueError("cube coordinates overflow a double", self.sources[row])
@@ -116,6 +114,17 @@ class Boxes:
                 file=file,
             )
         return boxes, tuple(sources)
+
+
+    def _overflow(self, flat: np.ndarray) -> None:
+        """Round corner by corner, to say which cube's coordinates overflow a double."""
+        for row, corners in enumerate(self.corners):
+            try:
+                flat[row] = [float(c) for c in corners]
+            except OverflowError:
+                raise BadValueError(
+                    "cube coordinates overflow a double", self.sources[row]
+                ) from None
 
 
 def tree_boxes(root: Node) -> Boxes:
@@ -190,6 +199,10 @@ class Affine:
 def _shifted_cube(shift: tuple, lower: tuple, size: tuple) -> tuple:
     """The box at ``lower`` with ``size``, moved by ``shift``, as :meth:`Affine.cube` makes it."""
     sx, sy, sz = shift
+    a, b, c = size
+    whole = type(sx) is int and type(sy) is int and type(sz) is int
+    if whole and lower is _ORIGIN and type(a) is int and type(b) is int and type(c) is int:
+        return (sx, sy, sz, sx + a, sy + b, sz + c)
     x, y, z = _plus(lower[0], sx), _plus(lower[1], sy), _plus(lower[2], sz)
     return (x, y, z, _plus(x, size[0]), _plus(y, size[1]), _plus(z, size[2]))
 
@@ -212,6 +225,7 @@ def _plus(a, b):
 
 
 AFFINE_IDENTITY = Affine((0, 1, 2), (1, 1, 1), (0, 0, 0))
+_ORIGIN = (0, 0, 0)  # the near corner of a cube that is not centred
 
 
 def affine_of(m) -> Affine | None:
@@ -298,7 +312,7 @@ class _Builder:
             a0 == b1 == c2 == 1
             and a1 == a2 == b0 == b2 == c0 == c1 == 0
             and last == (0, 0, 0, 1)
-            and _finite(x, y, z)
+            and (type(x) is int and type(y) is int and type(z) is int or _finite(x, y, z))
         ):  # a translation, the common case
             children = node.children
             if affine.unit:
@@ -358,7 +372,7 @@ class _Builder:
                 )
             )
             return ("empty",)
-        lower = tuple(divide(-s, 2) for s in size) if center else (0, 0, 0)
+        lower = tuple(divide(-s, 2) for s in size) if center else _ORIGIN
         if shift is None:
             return self._add(affine.cube(lower, size), node.pos)
         return self._add(_shifted_cube(shift, lower, size), node.pos)
