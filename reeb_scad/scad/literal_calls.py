@@ -70,7 +70,7 @@ def decode_statements(token: Token, file: str | None, reader: Reader) -> list[as
         return SourcePos(file, line, offset - line_start + 1)
 
     statements: list[ast.ModuleCall] = []
-    module_call, argument_node = ast.ModuleCall, ast.Argument
+    module_call, argument_node, position = ast.ModuleCall, ast.Argument, SourcePos
     vector, two_calls, end = reader.literal_vector, _TWO_CALLS.match, len(text)
     at = 0
     while at < end:
@@ -79,9 +79,17 @@ def decode_statements(token: Token, file: str | None, reader: Reader) -> list[as
             at = _one_statement(text, at, where, reader, statements)
             continue
         outer_pos = where(found.start("outer"))
-        first = vector(found.group("first"), where(found.start("first")))
-        inner_pos = where(found.start("inner"))
-        second = vector(found.group("second"), where(found.start("second")))
+        first_at, inner_at = found.start("first"), found.start("inner")
+        second_at = found.start("second")
+        if second_at < next_break:  # the statement is on one line: its columns are offsets
+            column = 1 - line_start
+            first_pos = position(file, line, first_at + column)
+            inner_pos = position(file, line, inner_at + column)
+            second_pos = position(file, line, second_at + column)
+        else:
+            first_pos, inner_pos, second_pos = where(first_at), where(inner_at), where(second_at)
+        first = vector(found.group("first"), first_pos)
+        second = vector(found.group("second"), second_pos)
         inner = module_call(
             found.group("inner"), (argument_node(None, second, second.pos),), (), inner_pos
         )
