@@ -125,19 +125,23 @@ def _array_node_link_data(graph) -> dict | None:
     }
 
 
-# Between two items of a list of objects, or of strings, as the encoder writes them.
-_BETWEEN = {dict: ("}, {", "},\n{"), str: ('", "', '",\n"')}
+# Between two items of a list of objects, as the encoder writes them, and broken.
+_BETWEEN = {dict: ("}, {", "},\n{")}
 
 
 def _one_per_line(items: list, encode, indent: str) -> list[str]:
     """The items encoded one per line, each after ``indent``, as pieces to join.
 
-    A list of objects (or of strings) is encoded at once, which is twice as
+    A list of strings is encoded at once with the line break as the item
+    separator.  A list of objects is encoded at once too, which is twice as
     fast as item by item, and broken at the separators between items; that
     is done only when the separator occurs exactly once between each two
     items and nowhere else (not inside a string, not in a nested object).
     """
     kinds = {type(item) for item in items}
+    if kinds == {str}:  # strings hold no separators of the encoder's own: one line each at once
+        lines = json.JSONEncoder(separators=(",\n" + indent, ": ")).encode(items)
+        return [indent, lines[1:-1]]
     if len(kinds) == 1 and (kind := kinds.pop()) in _BETWEEN:
         between, broken = _BETWEEN[kind]
         text = encode(items)

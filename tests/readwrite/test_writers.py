@@ -1,6 +1,7 @@
 """Writers: DOT, JSON (node-link) and GraphML render the graph faithfully."""
 
 import io
+import json
 import re
 
 import networkx as nx
@@ -49,6 +50,9 @@ def test_json_keeps_any_attribute_one_item_per_line(strings):
     assert list(back.edges(data=True)) == list(g.edges(data=True))
     nodes = text.split('"nodes": [\n', 1)[1].split("\n ]", 1)[0].split("\n")
     assert len(nodes) == 2 and nodes[1] == '  {"kind": "max", "id": 1}'
+    if strings:  # a line each
+        lines = text.split('"warnings": [\n', 1)[1].split("\n  ]", 1)[0].split("\n")
+        assert [json.loads(line.strip().removesuffix(",")) for line in lines] == strings
 
 
 @settings(max_examples=60)
