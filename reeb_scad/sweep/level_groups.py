@@ -15,7 +15,8 @@ followed by the keys of its neighbours that are active or starting.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from operator import itemgetter
 
 import numpy as np
 
@@ -23,16 +24,26 @@ from reeb_scad.connectivity import label_components, ranges
 
 
 @dataclass
+class LevelGroup:
+    """A level component at one height: the components below it touches (their
+    labels), the boxes that start in it, the label it keeps, the boxes it loses."""
+
+    labels: list[int]
+    new_boxes: list[int]
+    host: int = -1
+    ended: list[int] = field(default_factory=list)
+
+
+@dataclass
 class LevelGroups:
     """The level components at one height, and what the sweep needs besides.
 
-    ``groups`` holds, per component in order, the labels it touches and the
-    boxes starting in it; ``witness`` a box of each touched label;
-    ``apart`` the indices of the edge and corner queries whose boxes are in
-    different level components.
+    ``groups`` in order; ``witness`` a box of each touched label; ``apart``
+    the indices of the edge and corner queries whose boxes are in different
+    level components.
     """
 
-    groups: list[tuple[list[int], list[int]]]
+    groups: list[LevelGroup]
     witness: dict[int, int]
     apart: list[int]
 
@@ -45,15 +56,15 @@ def crowded_level_groups(
     starting: bytearray,
     indptr: np.ndarray,
     neighbours: np.ndarray,
-    queries: list[tuple[int, int, int]],
+    queries: np.ndarray | None,
 ) -> LevelGroups:
     """The level components of the boxes ``starts`` and the labels they and ``ends`` touch.
 
     ``label`` and ``active`` are the sweep's per-box state (starting boxes
     not active yet), ``starting`` flags the boxes in ``starts``, and
     ``indptr``, ``neighbours`` the face and volume contacts (CSR).  ``queries``
-    are the edge and corner contacts ``(first, second, dimension)`` meeting
-    at this height.
+    are the boxes of the edge and corner contacts meeting at this height, as
+    an (m, 2) array (or ``None``).
     """
     begin = np.asarray(starts, np.int64)
     counts = indptr[begin + 1] - indptr[begin]
@@ -62,11 +73,11 @@ def crowded_level_groups(
     is_active = np.frombuffer(active, np.uint8)[other] != 0
     kept = is_active | (np.frombuffer(starting, np.uint8)[other] != 0)
     touched = other[is_active]
-    touched_labels = np.asarray([label[box] for box in touched.tolist()], np.int64)
+    touched_labels = _gather(label, touched)
     key = -1 - other
     key[is_active] = touched_labels
     key, owner = key[kept], owner[kept]
-    ended_labels = np.asarray([label[box] for box in ends], np.int64)
+    ended_labels = _gather(label, ends)
 
     # The sequence of keys in order of use: each start, then its neighbours' keys.
     block = 1 + np.bincount(owner, minlength=len(begin))
@@ -109,22 +120,37 @@ def _ordered_groups(keys: np.ndarray, first_use: np.ndarray, component: np.ndarr
     ).tolist()
     values = np.where(ordered < 0, -1 - ordered, ordered).tolist()
     return [
-        (values[lo:mid], values[mid:hi])
+        LevelGroup(values[lo:mid], values[mid:hi])
         for lo, mid, hi in zip(edges[:-1], boxes_from, edges[1:])
     ]
 
 
-def _apart(queries, label, active, keys: np.ndarray, component: np.ndarray) -> list[int]:
+def _gather(values: list[int], indices) -> np.ndarray:
+    """``values[i]`` for each index, as an int64 array (one C loop over the list)."""
+    indices = indices.tolist() if isinstance(indices, np.ndarray) else indices
+    if len(indices) < 2:
+        return np.asarray([values[i] for i in indices], np.int64)
+    return np.asarray(itemgetter(*indices)(values), np.int64)
+
+
+def _search_sorted_needles(haystack: np.ndarray, needles: np.ndarray) -> np.ndarray:
+    """``np.searchsorted(haystack, needles)``, the needles searched in sorted order
+    (twice as fast on 10^5 of them: each search starts where the last ended)."""
+    order = np.argsort(needles, kind="stable")
+    found = np.empty(len(needles), np.int64)
+    found[order] = np.searchsorted(haystack, needles[order])
+    return found
+
+
+def _apart(pairs, label, active, keys: np.ndarray, component: np.ndarray) -> list[int]:
     """The queries whose two boxes are in different level components (or not keys)."""
-    if not queries:
+    if pairs is None or not len(pairs):
         return []
-    pairs = np.asarray([(first, second) for first, second, _ in queries], np.int64)
     flags = np.frombuffer(active, np.uint8)[pairs] != 0
     query_key = -1 - pairs
-    labelled = pairs[flags].tolist()
-    query_key[flags] = np.asarray([label[box] for box in labelled], np.int64)
+    query_key[flags] = _gather(label, pairs[flags])
     same_label = flags.all(axis=1) & (query_key[:, 0] == query_key[:, 1])
-    at = np.minimum(np.searchsorted(keys, query_key), len(keys) - 1)
+    at = np.minimum(_search_sorted_needles(keys, query_key.ravel()), len(keys) - 1).reshape(-1, 2)
     known = keys[at] == query_key
     # A key the height does not touch is a component of its own.
     where = np.where(known, component[at], -1 - np.arange(2 * len(pairs)).reshape(-1, 2))

@@ -29,7 +29,7 @@ from reeb_scad.contacts import Contacts, adjacency, touching_pairs
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.graph import RawGraph
 from reeb_scad.sweep.events import Events, add_lone_boxes
-from reeb_scad.sweep.level_groups import crowded_level_groups
+from reeb_scad.sweep.level_groups import LevelGroup, crowded_level_groups
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
 CROWDED = 256  # boxes starting at one height from which numpy finds the level components
@@ -176,17 +176,6 @@ class _Nodes:
         raw.heights, raw.points = heights, points
 
 
-@dataclass
-class _Group:
-    """A level component at one height: the components below it touches (their
-    labels), the boxes that start in it, the label it keeps, the boxes it loses."""
-
-    labels: list[int]
-    new_boxes: list[int]
-    host: int = -1
-    ended: list[int] = field(default_factory=list)
-
-
 class _Sweep:
     """One sweep over the critical heights of boxes that each touch another."""
 
@@ -263,7 +252,7 @@ class _Sweep:
                 step.labels_above = state.labels()
         return step
 
-    def _merged_groups(self, k: int, height: float, starts, ends) -> list[_Group]:
+    def _merged_groups(self, k: int, height: float, starts, ends) -> list[LevelGroup]:
         """The level components at a height, each merged into its largest
         component below (the others relabelled), with the boxes it loses."""
         state = self.state
@@ -324,7 +313,7 @@ class _Sweep:
             if a != b:
                 self.found_weak.append(WeakContact(first, second, dim, height))
         groups = [
-            _Group([key for key in members if key >= 0], [-1 - key for key in members if key < 0])
+            LevelGroup([k for k in members if k >= 0], [-1 - k for k in members if k < 0])
             for members in keys.to_sets()
         ]
         return groups, witness
@@ -334,14 +323,14 @@ class _Sweep:
         state, queries = self.state, self.weak.at_height.get(k, [])
         found = crowded_level_groups(
             starts, ends, state.label, state.active, self.starting,
-            self.indptr, self.neighbours, queries,
+            self.indptr, self.neighbours, self.weak.pairs_at_height.get(k),
         )  # fmt: skip
         for index in found.apart:
             first, second, dim = queries[index]
             self.found_weak.append(WeakContact(first, second, dim, height))
-        return [_Group(labels, new) for labels, new in found.groups], found.witness
+        return found.groups, found.witness
 
-    def _settle(self, group: _Group, height: float, step: Step | None) -> None:
+    def _settle(self, group: LevelGroup, height: float, step: Step | None) -> None:
         """Split what lost boxes; make a node wherever the group is not regular."""
         state = self.state
         host, ended = group.host, group.ended
@@ -583,12 +572,14 @@ class _WeakQueries:
 
     at_height: dict[int, list[tuple[int, int, int]]]
     slab_start: dict[int, list[tuple[int, int, int, int]]]
+    pairs_at_height: dict[int, np.ndarray]  # at_height's boxes as an (m, 2) array
 
 
 def _weak_queries(pairs, dims, boxes, axis: int, events: Events) -> _WeakQueries:
     """The queries of the edge and corner contacts ``pairs``, of dimensions ``dims``."""
     at_height: dict[int, list[tuple[int, int, int]]] = {}
     slab_start: dict[int, list[tuple[int, int, int, int]]] = {}
+    pairs_at_height: dict[int, np.ndarray] = {}
     if len(pairs):
         heights = np.asarray(events.heights)
         bottom = np.maximum(boxes[pairs[:, 0], 0, axis], boxes[pairs[:, 1], 0, axis])
@@ -608,4 +599,6 @@ def _weak_queries(pairs, dims, boxes, axis: int, events: Events) -> _WeakQueries
             ends = [*starts[1:].tolist(), len(rows)]
             for key, start, end in zip(keys.tolist(), starts.tolist(), ends):
                 queries[key] = rows[start:end]
-    return _WeakQueries(at_height, slab_start)
+                if one:
+                    pairs_at_height[key] = pairs[chosen[start:end]]
+    return _WeakQueries(at_height, slab_start, pairs_at_height)
