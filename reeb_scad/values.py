@@ -226,10 +226,12 @@ def multiply(a, b, warn: Warn | None = None):
         if is_number(b):
             return normalized(a * b)
         if type(b) is tuple:
-            return tuple(multiply(a, y, warn) for y in b)
+            return tuple([multiply(a, y, warn) for y in b])
     elif type(a) is tuple:
+        if type(b) is int:  # [i, j, k] * 2: whole items times a whole number at once
+            return tuple([x * b if type(x) is int else multiply(x, b, warn) for x in a])
         if is_number(b):
-            return tuple(multiply(x, b, warn) for x in a)
+            return tuple([multiply(x, b, warn) for x in a])
         if type(b) is tuple:
             return _vector_product(a, b, warn)
     return _undefined("*", a, b, warn)

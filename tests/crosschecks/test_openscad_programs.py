@@ -43,6 +43,8 @@ PROGRAMS = [
     "function fact(n) = n <= 1 ? 1 : n * fact(n - 1); echo(fact(10), fact(20));",
     "function count(n, acc = 0) = n == 0 ? acc : count(n - 1, acc + 1); echo(count(50000));",
     "function f(x) = x + 1; g = function (x) x * 2; echo(f(1), g(2), (function (y) y - 1)(5));",
+    'echo([1, 2.5, true, "a", [1, 2], undef] * 2, 3 * [1, true], [1, 2] * 0.5, [1, -2] * -3);',
+    "echo([1e300, 2] * 10, [1, 2] * 1e308, [0.1, 0.2] * 10, [2, 4] * (1 / 3));",
     "f = function (x) x + 1; function f(x) = x * 10; echo(f(1));",
     "adder = function (a) function (b) a + b; echo(adder(2)(3));",
     "function apply(f, x) = f(x); echo(apply(function (v) v * v, 7));",
