@@ -16,7 +16,9 @@ from their remaining neighbours, one step each in turn, merging where they
 meet; as soon as all but one have run out, those are the pieces split off,
 and the one still running keeps the label without being explored.  Regular
 nodes are never created: a touched component with one slab component below
-and one above continues its arc."""
+and one above continues its arc.  At a crowded height (a voxel model's
+layer, where thousands of boxes start at once) the level components are
+found with numpy (:mod:`reeb_scad.sweep.level_groups`), in the same order."""
 
 from __future__ import annotations
 
