@@ -52,6 +52,9 @@ def to_json(graph: nx.MultiDiGraph) -> str:
     out += [' "multigraph": ', encode(data["multigraph"]), ",\n", ' "graph": {']
     for n, (key, value) in enumerate(data["graph"].items()):
         out += [",\n" if n else "\n", "  ", encode(key), ": "]
+        if isinstance(value, list) and value and all(type(d) is Diagnostic for d in value):
+            out += ["[\n", *_warning_lines(value, "   "), "\n  ]"]
+            continue
         value = _plain(value)
         if isinstance(value, list) and value:
             out += ["[\n", *_one_per_line(value, encode, "   "), "\n  ]"]
@@ -151,11 +154,23 @@ def _one_per_line(items: list, encode, indent: str) -> list[str]:
     return [indent, f",\n{indent}".join(map(encode, items))]
 
 
+#: Warnings encoded this many at a time: the lines of 10^6 would hold 500 MB at once.
+WARNINGS_AT_ONCE = 100_000
+
+
+def _warning_lines(diagnostics: list, indent: str) -> list[str]:
+    """Diagnostics as JSON strings one per line, after ``indent``, as pieces to join."""
+    encode = json.JSONEncoder(separators=(",\n" + indent, ": ")).encode
+    pieces = []
+    for start in range(0, len(diagnostics), WARNINGS_AT_ONCE):
+        lines = warning_lines(diagnostics[start : start + WARNINGS_AT_ONCE])
+        pieces += [",\n" if start else "", indent, encode(lines)[1:-1]]
+    return pieces
+
+
 def _plain(value):
     """Diagnostics as the lines they print, in lists too."""
     if isinstance(value, list):
-        if value and all(type(item) is Diagnostic for item in value):
-            return warning_lines(value)
         return [
             str(item) if type(item) is Diagnostic else _plain(item) if type(item) is list else item
             for item in value

@@ -111,3 +111,20 @@ def test_dot_attributes_do_not_collide_with_graphviz(graph):
     for line in node_lines:
         assert not re.search(r"[\[ ,](height|width|pos)=", line), line
     assert 'reeb_height="8"' in text and 'reeb_kind="max"' in text
+
+
+def test_json_warnings_written_in_batches_are_the_same_lines(monkeypatch):
+    """Warnings are encoded a batch at a time: any batch size gives the same text."""
+    from reeb_scad.errors import Diagnostic, SourcePos
+    from reeb_scad.readwrite import json as json_writer
+
+    at = [SourcePos("m.scad", line, 2) for line in range(1, 8)]
+    warnings = [Diagnostic(f'cube {i} "x"\n', at[i % 7]) for i in range(23)]
+    graph = nx.MultiDiGraph(warnings=warnings, axis="z")
+    graph.add_edge(0, 1)
+    whole = to_json(graph)
+    for size in (1, 2, 22, 23):
+        monkeypatch.setattr(json_writer, "WARNINGS_AT_ONCE", size)
+        assert to_json(graph) == whole
+    assert from_json(whole).graph["warnings"] == [str(w) for w in warnings]
+    assert whole.count("\n   \"m.scad:") == 23  # a line each
