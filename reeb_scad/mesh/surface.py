@@ -259,6 +259,8 @@ def _split_at_vertices_on_edges(vertices: np.ndarray, triangles: np.ndarray):
             u, v, w = tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]
             inner = cuts.get((u, v)) or cuts.get((v, u), [])[::-1]
             if inner:
+                if w in inner:  # a flat sliver along the edge: the cut pieces of the
+                    break  # edge's other triangle cover its two short edges; it goes
                 chain = [u, *inner, v]
                 out += [[p, q, w] for p, q in zip(chain, chain[1:])]
                 break

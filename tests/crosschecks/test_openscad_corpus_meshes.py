@@ -52,6 +52,8 @@ FILES = [
     "robotfreak+badge-creator/tutorial/examples/uebung6.scad",
     "robotfreak+badge-creator/tutorial/examples/pokal.scad",
     "robotfreak+badge-creator/badge-creator.scad",  # an SVG logo (OpenSCAD: 11 s)
+    # manifold3d's mesh of this has a flat sliver along an edge that is cut
+    "TeXitoi+keyseebee/cad/cutting_pattern.printing.scad",
 ]
 
 

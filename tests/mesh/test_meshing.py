@@ -47,3 +47,23 @@ def test_edge_contacts_that_manifold3d_joins_are_set_apart():
     )
     assert mesh_boxes(three).parts == 2
     assert nx.number_weakly_connected_components(reeb_scad.reeb_graph(three)) == 2
+
+
+def test_a_flat_sliver_along_a_cut_edge_is_dropped():
+    """manifold3d's mesh of this plate has a triangle of no area whose corners lie
+    on one edge (keyseebee's cutting pattern, cut down); the edge cut at the middle
+    corner, the sliver goes and the plate with three holes is a closed surface."""
+    from reeb_scad.mesh.meshing import mesh_model
+
+    model = reeb_scad.parse(
+        "linear_extrude(1.4) difference() {\n"
+        "  translate([19.05 / 2 + 3, 0]) square([10, 19.05], center = true);\n"
+        "  translate([19.05 / 2 + 3, 6]) for (i = [-3.2, -6.2, -10.2])\n"
+        "    translate([2.3, i]) square([1, 2], center = true);\n"
+        "}\n"
+    )
+    meshed = mesh_model(model)
+    assert meshed.parts == 1
+    assert meshed.volume == pytest.approx((10 * 19.05 - 3 * 2) * 1.4, rel=1e-5)
+    graph = reeb_scad.reeb_graph(model, domain="surface")
+    assert graph.number_of_nodes() == 2 and graph.number_of_edges() == 4  # three holes
