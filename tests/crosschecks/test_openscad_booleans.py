@@ -26,6 +26,11 @@ from reeb_scad.mesh.meshing import mesh_boxes, mesh_tree
 
 PROGRAMS = {
     "top half": "difference() { cube(10); cube([10, 10, 5]); }",
+    # hypothesis found it: OpenSCAD is given the point reflection as a half turn and a mirror
+    "point reflection beside a cube": (
+        "translate([5, 0, 0]) cube(1); "
+        "scale(-1) difference() { cube(3); translate([1, 1, 1]) cube(1); }"
+    ),
     "hole through": "difference() { cube([10, 10, 2]); translate([3, 3, 0]) cube([4, 4, 2]); }",
     "touching cut": "difference() { cube(4); translate([4, 0, 0]) cube(4); }",
     "pit": "difference() { cube([6, 6, 3]); translate([2, 2, 1]) cube([2, 2, 5]); }",
@@ -107,8 +112,15 @@ def _off_volume(path) -> float:
     return total
 
 
+#: OpenSCAD 2021.01's CGAL loses the other operands of a union where one is turned
+#: by a point reflection (``scale(-1)``, any matrix that negates all three axes):
+#: ``translate([5, 0, 0]) cube(1); scale(-1) difference() { cube(3); ... }`` exports
+#: without its cube(1). The same map as a half turn and a mirror it unites right.
+POINT_REFLECTION = ("scale(-1)", "rotate([0, 0, 180]) mirror([0, 0, 1])")
+
+
 def _check(source: str, workdir) -> None:
-    done, out = export(source, workdir, ".off")
+    done, out = export(source.replace(*POINT_REFLECTION), workdir, ".off")
     if "CGAL error" in done.stderr:  # OpenSCAD's own failure: nothing to compare
         raise OpenscadFailed(done.stderr)
     # OpenSCAD's booleans are not regularised: where solids only touch, it keeps the
