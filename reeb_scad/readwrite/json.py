@@ -142,9 +142,8 @@ def _one_per_line(items: list, encode, indent: str) -> list[str]:
     items and nowhere else (not inside a string, not in a nested object).
     """
     kinds = {type(item) for item in items}
-    if kinds == {str}:  # strings hold no separators of the encoder's own: one line each at once
-        lines = json.JSONEncoder(separators=(",\n" + indent, ": ")).encode(items)
-        return [indent, lines[1:-1]]
+    if kinds == {str}:
+        return _string_lines(items, indent)
     if len(kinds) == 1 and (kind := kinds.pop()) in _BETWEEN:
         between, broken = _BETWEEN[kind]
         text = encode(items)
@@ -158,13 +157,18 @@ def _one_per_line(items: list, encode, indent: str) -> list[str]:
 WARNINGS_AT_ONCE = 100_000
 
 
+def _string_lines(strings: list[str], indent: str) -> list[str]:
+    """Strings encoded one per line, after ``indent``, as pieces to join: at once,
+    the line break the encoder's item separator (strings hold none of their own)."""
+    return [indent, json.JSONEncoder(separators=(",\n" + indent, ": ")).encode(strings)[1:-1]]
+
+
 def _warning_lines(diagnostics: list, indent: str) -> list[str]:
     """Diagnostics as JSON strings one per line, after ``indent``, as pieces to join."""
-    encode = json.JSONEncoder(separators=(",\n" + indent, ": ")).encode
     pieces = []
     for start in range(0, len(diagnostics), WARNINGS_AT_ONCE):
         lines = warning_lines(diagnostics[start : start + WARNINGS_AT_ONCE])
-        pieces += [",\n" if start else "", indent, encode(lines)[1:-1]]
+        pieces += [",\n" if start else "", *_string_lines(lines, indent)]
     return pieces
 
 
