@@ -115,7 +115,6 @@ class Boxes:
             )
         return boxes, tuple(sources)
 
-
     def _overflow(self, flat: np.ndarray) -> None:
         """Round corner by corner, to say which cube's coordinates overflow a double."""
         for row, corners in enumerate(self.corners):
@@ -315,11 +314,14 @@ class _Builder:
             and (type(x) is int and type(y) is int and type(z) is int or _finite(x, y, z))
         ):  # a translation, the common case
             children = node.children
+            lone_cube = (
+                len(children) == 1 and children[0].name == "cube" and not children[0].modifier
+            )  # translate(...) cube(...): no union
             if affine.unit:
                 sx, sy, sz = affine.shift
                 shift = (_plus(x, sx), _plus(y, sy), _plus(z, sz))
-                if len(children) == 1 and children[0].name == "cube" and not children[0].modifier:
-                    return self._cube(children[0], shift=shift)  # translate(...) cube(...)
+                if lone_cube:
+                    return self._cube(children[0], shift=shift)
                 moved = Affine.translation(shift)
             else:
                 shift = tuple(
@@ -327,8 +329,8 @@ class _Builder:
                     for f, a, s in zip(affine.factor, affine.axis, affine.shift)
                 )
                 moved = Affine(affine.axis, affine.factor, shift)
-            if len(children) == 1 and children[0].name == "cube" and not children[0].modifier:
-                return self._cube(children[0], moved)  # translate(...) cube(...): no union
+            if lone_cube:
+                return self._cube(children[0], moved)
             return self._many("union", node, moved)
         if not all(_finite(*row) for row in m):
             self.warnings.append(
