@@ -102,17 +102,16 @@ def crowded_level_groups(
 
 
 def _ordered_groups(keys: np.ndarray, first_use: np.ndarray, component: np.ndarray):
-    """Components in order of their first key's use, each as (labels, new boxes)."""
+    """The components as :class:`LevelGroup`, in order of their first key's use."""
     by_use = np.argsort(first_use, kind="stable")
-    comp = component[by_use]
+    used, comp = keys[by_use], component[by_use]
     _, first_of = np.unique(comp, return_index=True)
     rank = np.empty(len(first_of), np.int64)
     rank[np.argsort(first_of, kind="stable")] = np.arange(len(first_of))
     # Within a component, labels first and then new boxes, each in order of use.
-    is_box = keys[by_use] < 0
-    order = np.lexsort((is_box, rank[comp]))
-    ordered = keys[by_use][order]
-    ordered_rank = rank[comp][order]
+    used_rank = rank[comp]
+    order = np.lexsort((used < 0, used_rank))
+    ordered, ordered_rank = used[order], used_rank[order]
     cuts = np.flatnonzero(np.diff(ordered_rank)) + 1
     edges = np.concatenate([[0], cuts, [len(ordered)]]).tolist()
     boxes_from = np.searchsorted(

@@ -599,8 +599,9 @@ def _weak_queries(pairs, dims, boxes, axis: int, events: Events) -> _WeakQueries
             rows = list(zip(*(c.tolist() for c in columns)))
             keys, starts = np.unique(first[chosen], return_index=True)
             ends = [*starts[1:].tolist(), len(rows)]
+            chosen_pairs = pairs[chosen]
             for key, start, end in zip(keys.tolist(), starts.tolist(), ends):
                 queries[key] = rows[start:end]
                 if one:
-                    pairs_at_height[key] = pairs[chosen[start:end]]
+                    pairs_at_height[key] = chosen_pairs[start:end]  # a view
     return _WeakQueries(at_height, slab_start, pairs_at_height)
