@@ -5,6 +5,8 @@ coordinates so contacts, stacks and ties are common), on all three axes:
 400 models each, 1200 in all, plus invariances that need no oracle.
 """
 
+from contextlib import contextmanager
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -99,14 +101,23 @@ def test_many_separate_cubes():
 # -- crowded heights: the level components found with numpy ------------------------------------
 
 
-def _swept(boxes, axis, crowded):
+@contextmanager
+def _crowded_from(starts):
+    """Heights where ``starts`` boxes or more start taken as crowded, for the block."""
     from reeb_scad.sweep import solid
 
-    saved, solid.CROWDED = solid.CROWDED, crowded
+    saved, solid.CROWDED = solid.CROWDED, starts
     try:
-        return solid.sweep_solid(boxes, axis)
+        yield
     finally:
         solid.CROWDED = saved
+
+
+def _swept(boxes, axis, crowded):
+    from reeb_scad.sweep.solid import sweep_solid
+
+    with _crowded_from(crowded):
+        return sweep_solid(boxes, axis)
 
 
 @settings(max_examples=300)
@@ -123,13 +134,8 @@ def test_crowded_heights_build_the_graph_node_for_node(boxes, axis):
 @settings(max_examples=200)
 @given(models("half", max_boxes=10), AXIS)
 def test_crowded_heights_match_oracle(boxes, axis):
-    from reeb_scad.sweep import solid
-
-    saved, solid.CROWDED = solid.CROWDED, 1
-    try:
+    with _crowded_from(1):
         _agree(boxes, axis)
-    finally:
-        solid.CROWDED = saved
 
 
 def test_a_voxel_layer_is_crowded_and_keeps_its_edge_contacts():
