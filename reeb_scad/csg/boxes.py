@@ -16,7 +16,8 @@ cube is one of:
   lies in one of them).
 
 Everything is exact.  Transforms are composed on the way down and applied
-to each cube's corners in rationals.  When a tree has a difference, an
+to each cube's corners in rationals, summed for all cubes at once
+(:mod:`reeb_scad.csg.corners`).  When a tree has a difference, an
 intersection or a hull, every distinct coordinate is ranked per axis and
 the booleans run on those integer ranks (:mod:`reeb_scad.csg.boolean`),
 which keep every comparison of the rationals; the pieces are mapped back
@@ -47,10 +48,11 @@ import numpy as np
 
 from reeb_scad.csg import boolean
 from reeb_scad.csg.boolean import BoxSet
+from reeb_scad.csg.corners import Column, box_columns
 from reeb_scad.csg.tree import UNIONS, Node
 from reeb_scad.errors import BadValueError, Diagnostic, SourcePos, UnsupportedError
 from reeb_scad.gcpause import paused_gc
-from reeb_scad.values import divide, is_number, normalized, show, subtract, to_float
+from reeb_scad.values import divide, is_number, normalized, show, subtract
 
 REACH = "the exact sweep reads cubes under booleans, box hulls and transforms that keep boxes boxes"
 
@@ -60,27 +62,21 @@ BOOLEANS = frozenset({"difference", "intersection", "hull"})
 
 @dataclass
 class Boxes:
-    """Exact corners of the boxes found, their sources, and what was said about them."""
+    """The boxes found as float64 corners (n, 6), their sources, and what was said about them.
 
-    corners: list[tuple] = field(default_factory=list)
+    ``corners`` holds the exact corners too, where :func:`tree_boxes` was asked for them.
+    """
+
+    rounded: np.ndarray = field(default_factory=lambda: np.empty((0, 6), np.float64))
     sources: list[SourcePos | None] = field(default_factory=list)
     warnings: list[Diagnostic] = field(default_factory=list)
-    rounded: np.ndarray | None = None  # the corners as float64 (n, 6), where already rounded
+    corners: list[tuple] | None = None
 
     def array(self, file: str | None) -> tuple[np.ndarray, tuple]:
-        """The boxes as float64, each corner rounded once; thin boxes dropped with a warning."""
-        count = len(self.corners) if self.rounded is None else len(self.rounded)
-        boxes = np.empty((count, 2, 3), dtype=np.float64)
-        flat = boxes.reshape(-1, 6)
-        if self.rounded is not None:
-            flat[:] = self.rounded
-        elif count:
-            try:  # the one rounding: numpy takes float() of each, ints and Fractions alike
-                flat[:] = np.array(self.corners, dtype=np.float64)
-            except OverflowError:
-                self._overflow(flat)
+        """The boxes as float64 (n, 2, 3); thin boxes dropped with a warning."""
+        boxes = np.ascontiguousarray(self.rounded, np.float64).reshape(-1, 2, 3)
         if not np.isfinite(boxes).all():
-            row = int(np.nonzero(~np.isfinite(flat).all(axis=1))[0][0])
+            row = int(np.nonzero(~np.isfinite(boxes.reshape(-1, 6)).all(axis=1))[0][0])
             raise BadValueError("cube coordinates overflow a double", self.sources[row])
         sources = self.sources
         thin = (boxes[:, 1] <= boxes[:, 0]).any(axis=1)
@@ -115,23 +111,16 @@ class Boxes:
             )
         return boxes, tuple(sources)
 
-    def _overflow(self, flat: np.ndarray) -> None:
-        """Round corner by corner, to say which cube's coordinates overflow a double."""
-        for row, corners in enumerate(self.corners):
-            try:
-                flat[row] = [float(c) for c in corners]
-            except OverflowError:
-                raise BadValueError(
-                    "cube coordinates overflow a double", self.sources[row]
-                ) from None
 
+def tree_boxes(root: Node, exact: bool = False) -> Boxes:
+    """The boxes of a tree of cubes, rounded once; see the module's docstring for what it takes.
 
-def tree_boxes(root: Node) -> Boxes:
-    """The boxes of a tree of cubes, exactly; see the module's docstring for what it takes."""
+    With ``exact``, the result's ``corners`` are the exact corners as well.
+    """
     with paused_gc():  # many small objects, no cycles
         builder = _Builder()
         expression = builder.build(root, AFFINE_IDENTITY)
-        found = builder.evaluate(expression)
+        found = builder.evaluate(expression, exact)
     found.warnings[:0] = builder.warnings
     return found
 
@@ -180,30 +169,35 @@ class Affine:
         return moved
 
     def cube(self, lower: tuple, size: tuple) -> tuple:
-        """The image of the box at ``lower`` with ``size``: the far corner is the near plus size.
+        """The image of the box at ``lower`` with ``size``, as a :func:`box_columns` entry.
 
-        (So that a translated cube's corners are summed as OpenSCAD sums them.)
+        Its terms: on each axis the near corner is ``shift + f * lower`` and the
+        far one that plus ``f * size`` (so that a translated cube's corners are
+        summed as OpenSCAD sums them), added up later for all cubes at once.
         """
         if self.unit:
             return _shifted_cube(self.shift, lower, size)
-        near, far = [], []
-        for f, a, s in zip(self.factor, self.axis, self.shift):
-            one = _plus(_times(f, lower[a]), s)
-            two = _plus(one, _times(f, size[a]))
-            near.append(one if f > 0 else two)
-            far.append(two if f > 0 else one)
-        return (*near, *far)
+        factor, axis = self.factor, self.axis
+        return (
+            self.shift,
+            tuple(_times(f, lower[a]) for f, a in zip(factor, axis)),
+            tuple(_times(f, size[a]) for f, a in zip(factor, axis)),
+        )
 
 
 def _shifted_cube(shift: tuple, lower: tuple, size: tuple) -> tuple:
-    """The box at ``lower`` with ``size``, moved by ``shift``, as :meth:`Affine.cube` makes it."""
+    """The box at ``lower`` with ``size`` moved by ``shift``: corners if whole, else terms."""
     sx, sy, sz = shift
     a, b, c = size
     whole = type(sx) is int and type(sy) is int and type(sz) is int
     if whole and lower is _ORIGIN and type(a) is int and type(b) is int and type(c) is int:
         return (sx, sy, sz, sx + a, sy + b, sz + c)
-    x, y, z = _plus(lower[0], sx), _plus(lower[1], sy), _plus(lower[2], sz)
-    return (x, y, z, _plus(x, size[0]), _plus(y, size[1]), _plus(z, size[2]))
+    return (shift, lower, size)
+
+
+def _at_most_zero(x) -> bool:
+    """``x <= 0``, without Fraction's slow comparison (its denominator is positive)."""
+    return x.numerator <= 0 if type(x) is Fraction else x <= 0
 
 
 def _finite(*numbers) -> bool:
@@ -265,7 +259,7 @@ class _Builder:
     """Walks a tree once, composing transforms, and collects its cubes as exact boxes."""
 
     def __init__(self) -> None:
-        self.corners: list[tuple] = []  # each cube's, exact
+        self.entries: list[tuple] = []  # each cube's corners or terms (see box_columns), exact
         self.of_cube: list[int] = []  # each cube's index in sources
         self.sources: list[SourcePos | None] = []  # of cubes and hulls
         self.warnings: list[Diagnostic] = []
@@ -367,7 +361,7 @@ class _Builder:
             size, center = node.param("size"), node.param("center")
         if not (is_number(size[0]) and is_number(size[1]) and is_number(size[2])):
             raise BadValueError(f"cube(size = {show(size)}) is not a size", node.pos)
-        if size[0] <= 0 or size[1] <= 0 or size[2] <= 0:
+        if _at_most_zero(size[0]) or _at_most_zero(size[1]) or _at_most_zero(size[2]):
             self.warnings.append(
                 Diagnostic(
                     f"cube(size={show(tuple(size))}) has no volume and adds no geometry", node.pos
@@ -379,11 +373,11 @@ class _Builder:
             return self._add(affine.cube(lower, size), node.pos)
         return self._add(_shifted_cube(shift, lower, size), node.pos)
 
-    def _add(self, corners: tuple, source: SourcePos | None):
-        self.corners.append(corners)
+    def _add(self, entry: tuple, source: SourcePos | None):
+        self.entries.append(entry)
         self.of_cube.append(len(self.sources))
         self.sources.append(source)
-        return ("cube", len(self.corners) - 1)
+        return ("cube", len(self.entries) - 1)
 
     def _resize(self, node: Node, affine: Affine):
         inner = _Builder()
@@ -405,24 +399,32 @@ class _Builder:
     # -- evaluation --------------------------------------------------------------------------
 
     def evaluate(self, expression, exact: bool = False) -> Boxes:
-        """The boxes of an expression: the cubes themselves when nothing is cut.
+        """The boxes of an expression (the cubes themselves when nothing is cut), rounded.
 
-        Cut pieces come rounded (``rounded``), and with their exact corners
-        (``corners``) only when ``exact`` asks for them.
+        With ``exact``, their exact corners as well.
         """
         found = Boxes()
         if expression is None or expression == ("empty",):
+            if exact:
+                found.corners = []
             return found
+        columns = box_columns(self.entries)
         if not self.cuts:
             order = _cubes_in_order(expression)
-            found.corners = [self.corners[i] for i in order]
+            if order != list(range(len(self.entries))):
+                columns = [(lo.take(order), hi.take(order)) for lo, hi in columns]
+            found.rounded = _rounded(columns)
             found.sources = [self.sources[self.of_cube[i]] for i in order]
+            if exact:
+                found.corners = _exact(columns)
             return found
-        ranked = _Ranks(self.corners)
+        ranked = _Ranks(columns)
         result = _Evaluation(self, ranked).run(expression)
-        found.corners = ranked.exact(result) if exact else []
-        found.rounded = ranked.rounded(result)
+        pieces = ranked.pieces(result)
+        found.rounded = _rounded(pieces)
         found.sources = [self.sources[i] for i in result.source.tolist()]
+        if exact:
+            found.corners = _exact(pieces)
         return found
 
 
@@ -437,67 +439,38 @@ def _cubes_in_order(expression) -> list[int]:
     return order
 
 
-def _as_integers(column: list) -> tuple[np.ndarray, int] | None:
-    """``(numerators, denominator)`` of exact numbers over one common denominator, as int64.
+def _rounded(columns: list[tuple[Column, Column]]) -> np.ndarray:
+    """Boxes' corners (k, 6) as float64, from their columns per axis."""
+    out = np.empty((len(columns[0][0]), 6), np.float64)
+    for axis, (lower, upper) in enumerate(columns):
+        out[:, axis], out[:, axis + 3] = lower.rounded(), upper.rounded()
+    return out
 
-    None when a value is a float or the numerators do not fit in 62 bits.
-    """
-    denominators = set()
-    for value in column:
-        kind = type(value)
-        if kind is Fraction:
-            denominators.add(value.denominator)
-        elif kind is not int:
-            return None
-    common = math.lcm(*denominators) if denominators else 1
-    if common > 2**40:
-        return None
-    numerators = [
-        value * common if type(value) is int else value.numerator * (common // value.denominator)
-        for value in column
-    ]
-    if min(numerators) <= -(2**62) or max(numerators) >= 2**62:
-        return None
-    return np.array(numerators, np.int64), common
+
+def _exact(columns: list[tuple[Column, Column]]) -> list[tuple]:
+    """Boxes' exact corners ``(x0, y0, z0, x1, y1, z1)``, from their columns per axis."""
+    (x0, x1), (y0, y1), (z0, z1) = [(lo.exact(), hi.exact()) for lo, hi in columns]
+    return list(zip(x0, y0, z0, x1, y1, z1))
 
 
 class _Ranks:
     """Every distinct coordinate of the cubes, ranked per axis (exact comparisons)."""
 
-    def __init__(self, corners: list[tuple]) -> None:
-        self.values = []
-        self.rows = np.empty((len(corners), 6), np.int64)
-        n = len(corners)
-        for axis in range(3):
-            column = [c[axis] for c in corners] + [c[axis + 3] for c in corners]
-            scaled = _as_integers(column)
-            if scaled is not None:  # integers, or rationals over a common denominator
-                numerators, denominator = scaled
-                values, rank = np.unique(numerators, return_inverse=True)
-                values = [normalized(Fraction(int(v), denominator)) for v in values.tolist()]
-            else:  # floats among them, or huge: compared exactly by Python
-                values = sorted(set(column))
-                index = {value: k for k, value in enumerate(values)}
-                rank = [index[value] for value in column]
-            self.rows[:, axis] = rank[:n]
-            self.rows[:, axis + 3] = rank[n:]
+    def __init__(self, columns: list[tuple[Column, Column]]) -> None:
+        n = len(columns[0][0])
+        self.rows = np.empty((n, 6), np.int64)
+        self.values: list[Column] = []  # per axis, the distinct coordinates in order
+        for axis, (lower, upper) in enumerate(columns):
+            values, rank = Column.joined(lower, upper).distinct()
+            self.rows[:, axis], self.rows[:, axis + 3] = rank[:n], rank[n:]
             self.values.append(values)
 
-    def rounded(self, boxes: BoxSet) -> np.ndarray:
-        """The boxes' corners as float64 (k, 6): each distinct coordinate rounded once."""
-        tables = [np.array([to_float(v) for v in values], np.float64) for values in self.values]
-        out = np.empty((len(boxes), 6), np.float64)
-        for axis, table in enumerate(tables):
-            out[:, axis] = table[boxes.lo[:, axis]]
-            out[:, axis + 3] = table[boxes.hi[:, axis]]
-        return out
-
-    def exact(self, boxes: BoxSet) -> list[tuple]:
-        x, y, z = self.values
-        return [
-            (x[a], y[b], z[c], x[d], y[e], z[f])
-            for a, b, c, d, e, f in np.concatenate([boxes.lo, boxes.hi], axis=1).tolist()
-        ]
+    def pieces(self, boxes: BoxSet) -> list[tuple[Column, Column]]:
+        """The columns of boxes on the rank grid: each distinct coordinate rounded once."""
+        columns = []
+        for axis, values in enumerate(self.values):
+            columns.append((values.take(boxes.lo[:, axis]), values.take(boxes.hi[:, axis])))
+        return columns
 
 
 class _Evaluation:

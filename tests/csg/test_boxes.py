@@ -51,7 +51,7 @@ def test_transforms_that_keep_boxes_boxes(turn, bounds):
 def test_transforms_compose_exactly():
     source = "translate([0.1, 0, 0]) rotate(90) scale([0.2, 1, 1]) cube([1, 0.1, 1]);"
     tree = parse_tree(source).tree
-    (corners,) = tree_boxes(tree).corners
+    (corners,) = tree_boxes(tree, exact=True).corners
     assert corners[:2] == (Fraction(0), Fraction(0)) or corners[:2] == (0, 0)
     assert corners[3:5] == (Fraction(1, 10), Fraction(1, 5))
 
