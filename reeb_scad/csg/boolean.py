@@ -22,6 +22,12 @@ interior, so faces that only touch add or remove nothing.
   comes out as O(k) boxes: the work grows with the pieces made, not with
   the product of the operands' sizes.
 
+Small operands (at most ``SMALL_PAIRS`` pairs) are cut by Python instead,
+on the set's rows as tuples: each box of ``B`` in turn carves the pieces it
+overlaps into at most six slabs.  A CSG tree of thousands of primitives has
+thousands of such booleans, and numpy's fixed cost per call would be most of
+their work.  Both paths give the same point set; the tests run both.
+
 >>> plate = BoxSet.of([[0, 0, 0, 3, 3, 1]])
 >>> hole = BoxSet.of([[1, 1, 0, 2, 2, 1]])
 >>> ring = difference(plate, hole)
@@ -33,8 +39,6 @@ interior, so faces that only touch add or remove nothing.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from reeb_scad.contacts import touching_pairs
@@ -43,15 +47,26 @@ __all__ = ["BoxSet", "difference", "intersection", "union"]
 
 # Up to this many pairs, test them all; beyond, find them on the contact grid.
 _DIRECT = 4096
+# Up to this many boxes, a union is a list of tuples; up to this many pairs of
+# operands, a difference or an intersection is computed by Python on them.
+# (A random CSG tree has thousands of such small booleans, where numpy's cost
+# per call would be most of the work.)
+SMALL = 64
+SMALL_PAIRS = 64
 
 
-@dataclass(frozen=True)
 class BoxSet:
-    """Boxes as int64 ``lo`` and ``hi`` arrays of shape (k, 3), and their ``source`` (k,)."""
+    """Boxes as int64 ``lo`` and ``hi`` arrays of shape (k, 3), and their ``source`` (k,).
 
-    lo: np.ndarray
-    hi: np.ndarray
-    source: np.ndarray
+    A small set is also, or only, its ``rows``: tuples ``(x0, y0, z0, x1, y1,
+    z1, source)``.  Each form is made from the other when first asked for,
+    and kept.
+    """
+
+    __slots__ = ("_lo", "_hi", "_source", "_rows")
+
+    def __init__(self, lo: np.ndarray, hi: np.ndarray, source: np.ndarray) -> None:
+        self._lo, self._hi, self._source, self._rows = lo, hi, source, None
 
     @staticmethod
     def of(rows, source=None) -> BoxSet:
@@ -62,11 +77,47 @@ class BoxSet:
         return BoxSet(array[:, :3].copy(), array[:, 3:].copy(), np.asarray(source, np.int64))
 
     @staticmethod
+    def of_rows(rows: list[tuple]) -> BoxSet:
+        """A set from tuples ``(x0, y0, z0, x1, y1, z1, source)``."""
+        boxes = BoxSet(None, None, None)
+        boxes._rows = rows
+        return boxes
+
+    @staticmethod
     def empty() -> BoxSet:
-        return BoxSet(np.empty((0, 3), np.int64), np.empty((0, 3), np.int64), np.empty(0, np.int64))
+        return BoxSet.of_rows([])
 
     def __len__(self) -> int:
-        return len(self.source)
+        return len(self._rows) if self._rows is not None else len(self._source)
+
+    @property
+    def lo(self) -> np.ndarray:
+        if self._lo is None:
+            self._arrays()
+        return self._lo
+
+    @property
+    def hi(self) -> np.ndarray:
+        if self._hi is None:
+            self._arrays()
+        return self._hi
+
+    @property
+    def source(self) -> np.ndarray:
+        if self._source is None:
+            self._arrays()
+        return self._source
+
+    @property
+    def rows(self) -> list[tuple]:
+        if self._rows is None:
+            table = np.concatenate([self._lo, self._hi, self._source[:, None]], axis=1)
+            self._rows = list(map(tuple, table.tolist()))
+        return self._rows
+
+    def _arrays(self) -> None:
+        table = np.array(self._rows, np.int64).reshape(-1, 7)
+        self._lo, self._hi, self._source = table[:, :3], table[:, 3:6], table[:, 6]
 
     def take(self, rows) -> BoxSet:
         return BoxSet(self.lo[rows], self.hi[rows], self.source[rows])
@@ -83,6 +134,8 @@ def union(sets: list[BoxSet]) -> BoxSet:
         return BoxSet.empty()
     if len(sets) == 1:
         return sets[0]
+    if sum(map(len, sets)) <= SMALL:
+        return BoxSet.of_rows([row for s in sets for row in s.rows])
     return BoxSet(
         np.concatenate([s.lo for s in sets]),
         np.concatenate([s.hi for s in sets]),
@@ -114,12 +167,18 @@ def overlapping(a: BoxSet, b: BoxSet) -> tuple[np.ndarray, np.ndarray]:
 
 def intersection(a: BoxSet, b: BoxSet) -> BoxSet:
     """The regularised intersection; each piece keeps the source of its box in ``a``."""
+    if len(a) * len(b) <= SMALL_PAIRS:
+        return BoxSet.of_rows(_small_intersection(a.rows, b.rows))
     i, j = overlapping(a, b)
     return BoxSet(np.maximum(a.lo[i], b.lo[j]), np.minimum(a.hi[i], b.hi[j]), a.source[i])
 
 
 def difference(a: BoxSet, b: BoxSet) -> BoxSet:
     """The regularised difference ``a - b``, as disjoint pieces of ``a``'s boxes."""
+    if not len(a) or not len(b):
+        return a
+    if len(a) * len(b) <= SMALL_PAIRS:
+        return BoxSet.of_rows(_small_difference(a.rows, b.rows))
     piece, cutter = overlapping(a, b)
     lo, hi, source = a.lo, a.hi, a.source
     kept: list[BoxSet] = []
@@ -186,3 +245,51 @@ def _split_planes(n, piece, blo, bhi, plo, phi) -> tuple[np.ndarray, np.ndarray]
     has = sizes > 0
     plane[has] = at[starts[has] + sizes[has] // 2]
     return best, plane
+
+
+def _small_intersection(a: list[tuple], b: list[tuple]) -> list[tuple]:
+    """The intersection of a few rows with a few: every pair that shares volume."""
+    out = []
+    for x0, y0, z0, x1, y1, z1, source in a:
+        for u0, v0, w0, u1, v1, w1, _ in b:
+            lx, ly, lz = max(x0, u0), max(y0, v0), max(z0, w0)
+            hx, hy, hz = min(x1, u1), min(y1, v1), min(z1, w1)
+            if lx < hx and ly < hy and lz < hz:
+                out.append((lx, ly, lz, hx, hy, hz, source))
+    return out
+
+
+def _small_difference(pieces: list[tuple], cutters: list[tuple]) -> list[tuple]:
+    """A few rows minus a few: each cutter in turn carves the pieces it overlaps.
+
+    A piece that a cutter overlaps is replaced by at most six slabs around it:
+    the parts below and above the cutter along x, then along y within it,
+    then along z within both.  What is left is inside the cutter.
+    """
+    for u0, v0, w0, u1, v1, w1, _ in cutters:
+        out = []
+        for piece in pieces:
+            x0, y0, z0, x1, y1, z1, s = piece
+            if u0 >= x1 or u1 <= x0 or v0 >= y1 or v1 <= y0 or w0 >= z1 or w1 <= z0:
+                out.append(piece)
+                continue
+            if x0 < u0:
+                out.append((x0, y0, z0, u0, y1, z1, s))
+                x0 = u0
+            if u1 < x1:
+                out.append((u1, y0, z0, x1, y1, z1, s))
+                x1 = u1
+            if y0 < v0:
+                out.append((x0, y0, z0, x1, v0, z1, s))
+                y0 = v0
+            if v1 < y1:
+                out.append((x0, v1, z0, x1, y1, z1, s))
+                y1 = v1
+            if z0 < w0:
+                out.append((x0, y0, z0, x1, y1, w0, s))
+            if w1 < z1:
+                out.append((x0, y0, w1, x1, y1, z1, s))
+        pieces = out
+        if not pieces:
+            break
+    return pieces

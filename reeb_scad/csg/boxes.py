@@ -479,11 +479,13 @@ class _Evaluation:
     def __init__(self, builder: _Builder, ranks: _Ranks) -> None:
         self.rows = ranks.rows
         self.of_cube = np.asarray(builder.of_cube, np.int64)
+        # Each cube as a row (x0, y0, z0, x1, y1, z1, source), for small sets.
+        self.cube_rows = [(*row, s) for row, s in zip(self.rows.tolist(), builder.of_cube)]
 
     def run(self, expression) -> BoxSet:
         kind = expression[0]
         if kind == "cube":
-            return BoxSet.of(self.rows[expression[1]], self.of_cube[[expression[1]]])
+            return BoxSet.of_rows([self.cube_rows[expression[1]]])
         if kind == "empty":
             return BoxSet.empty()
         if kind == "hull":
@@ -508,12 +510,18 @@ class _Evaluation:
                 cubes.append(part[1])
                 continue
             if cubes:
-                sets.append(BoxSet.of(self.rows[cubes], self.of_cube[cubes]))
+                sets.append(self._cubes(cubes))
                 cubes = []
             sets.append(self.run(part))
         if cubes:
-            sets.append(BoxSet.of(self.rows[cubes], self.of_cube[cubes]))
+            sets.append(self._cubes(cubes))
         return boolean.union(sets)
+
+    def _cubes(self, cubes: list[int]) -> BoxSet:
+        if len(cubes) <= boolean.SMALL:
+            rows = self.cube_rows
+            return BoxSet.of_rows([rows[i] for i in cubes])
+        return BoxSet.of(self.rows[cubes], self.of_cube[cubes])
 
     def _hull(self, expression) -> BoxSet:
         _, inner, source, node = expression

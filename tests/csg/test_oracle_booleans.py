@@ -4,8 +4,9 @@ Programs (:func:`strategies.csg_programs`) nest unions, differences and
 intersections of cubes on a half grid (touching, stacked, coincident and tied
 faces are common) under quarter turns, mirrors and scales.  The oracle
 (:mod:`csg_oracle`) evaluates the tree on every grid cell; the solid and
-surface graphs of its inside cells come from the box oracles.  1500 solid and
-600 surface models, on random axes.
+surface graphs of its inside cells come from the box oracles.  1800 solid and
+600 surface models, on random axes; 300 of the solid ones with every boolean
+by numpy, the way large operands go.
 """
 
 import pytest
@@ -13,6 +14,7 @@ from csg_oracle import solid_cells
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from oracle import oracle_graph, same_graph, signature
+from paths import numpy_booleans
 from strategies import csg_programs
 from surface_oracle import surface_oracle_graph
 
@@ -53,6 +55,14 @@ def test_solid_sweep_matches_the_cell_oracle(source, axis):
 @given(csg_programs(max_cubes=9, transforms=False), AXIS)
 def test_solid_sweep_on_untransformed_programs(source, axis):
     _solid_agrees(source, axis)
+
+
+@settings(max_examples=300)
+@given(csg_programs(), AXIS)
+def test_solid_sweep_with_every_boolean_by_numpy(source, axis):
+    """Small booleans are Python's; here the numpy path evaluates every one."""
+    with numpy_booleans():
+        _solid_agrees(source, axis)
 
 
 @settings(max_examples=600)
