@@ -121,10 +121,10 @@ def box_columns(entries: list[tuple]) -> list[tuple[Column, Column]]:
         whole = np.array(entries, dtype=object if not entries else None).reshape(-1, 6)
         if whole.dtype == np.int64 and _fits(whole):
             return [(Column(whole[:, a].copy()), Column(whole[:, a + 3].copy())) for a in range(3)]
-    plain = [k for k, entry in enumerate(entries) if len(entry) == 6]
-    summed = [k for k, entry in enumerate(entries) if len(entry) == 3]
-    boxes = [entries[k] for k in plain]
-    terms = [entries[k] for k in summed]
+    is_terms = np.array([len(entry) == 3 for entry in entries], bool)
+    plain, summed = np.flatnonzero(~is_terms), np.flatnonzero(is_terms)
+    boxes = [entry for entry in entries if len(entry) == 6]
+    terms = [entry for entry in entries if len(entry) == 3]
     columns = []
     for a in range(3):
         lows, highs = [b[a] for b in boxes], [b[a + 3] for b in boxes]
@@ -134,7 +134,7 @@ def box_columns(entries: list[tuple]) -> list[tuple[Column, Column]]:
     return columns
 
 
-def _axis(n: int, plain: list, lows, highs, summed: list, shifts, offsets, sizes):
+def _axis(n: int, plain, lows: list, highs: list, summed, shifts: list, offsets: list, sizes: list):
     """One axis's (lower, upper) columns: integer sums where they fit, Python's otherwise."""
     scaled = _scaled(lows + highs + shifts + offsets + sizes)
     if scaled is not None:
@@ -148,9 +148,9 @@ def _axis(n: int, plain: list, lows, highs, summed: list, shifts, offsets, sizes
         upper[summed] = base + np.maximum(size, 0)
         return Column(lower, denominator), Column(upper, denominator)
     lower, upper = [None] * n, [None] * n
-    for k, low, high in zip(plain, lows, highs):
+    for k, low, high in zip(plain.tolist(), lows, highs):
         lower[k], upper[k] = low, high
-    for k, shift, offset, size in zip(summed, shifts, offsets, sizes):
+    for k, shift, offset, size in zip(summed.tolist(), shifts, offsets, sizes):
         one = _plus(offset, shift)
         two = _plus(one, size)
         lower[k], upper[k] = (one, two) if size > 0 else (two, one)
