@@ -305,7 +305,9 @@ class _Builder:
             a0 == b1 == c2 == 1
             and a1 == a2 == b0 == b2 == c0 == c1 == 0
             and last == (0, 0, 0, 1)
-            and (type(x) is int and type(y) is int and type(z) is int or _finite(x, y, z))
+            and (type(x) is not float or math.isfinite(x))
+            and (type(y) is not float or math.isfinite(y))
+            and (type(z) is not float or math.isfinite(z))
         ):  # a translation, the common case
             children = node.children
             lone_cube = (
