@@ -1,5 +1,3 @@
-import sys
+from reeb_scad.command import run
 
-from reeb_scad.cli import main
-
-sys.exit(main())
+run()

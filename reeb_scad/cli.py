@@ -479,7 +479,3 @@ def _version() -> str:
     from reeb_scad import __version__
 
     return __version__
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -40,7 +40,7 @@ def test_wheel_contains_the_grammar_and_the_command(wheel):
     names = zipfile.ZipFile(wheel).namelist()
     assert "reeb_scad/grammar/openscad.lark" in names
     entry_points = next(n for n in names if n.endswith("entry_points.txt"))
-    assert "reeb-scad = reeb_scad.cli:main" in zipfile.ZipFile(wheel).read(entry_points).decode()
+    assert "reeb-scad = reeb_scad.command:run" in zipfile.ZipFile(wheel).read(entry_points).decode()
 
 
 def test_wheel_runs_outside_the_source_tree(wheel, tmp_path):
