@@ -89,9 +89,11 @@ def label_components(n: int, pairs: np.ndarray) -> np.ndarray:
     already inside one component are dropped.  A few rounds even on long
     chains (boundary loops), since hooking merges whole trees at once.
     """
-    labels = np.arange(n)
+    # Half the memory where the items can be counted in int32 (millions of pairs).
+    dtype = np.int32 if n < 2**31 else np.int64
+    labels = np.arange(n, dtype=dtype)
     if len(pairs):
-        a, b = pairs[:, 0], pairs[:, 1]
+        a, b = pairs[:, 0].astype(dtype), pairs[:, 1].astype(dtype)
         while True:
             la, lb = labels[a], labels[b]
             apart = la != lb

@@ -77,6 +77,7 @@ def crowded_level_groups(
     key = -1 - other
     key[is_active] = touched_labels
     key, owner = key[kept], owner[kept]
+    del other, is_active, kept  # a crowded height may meet millions of contacts
     ended_labels = _gather(label, ends)
 
     # The sequence of keys in order of use: each start, then its neighbours' keys.
@@ -91,7 +92,9 @@ def crowded_level_groups(
     keys, first_use, node = np.unique(sequence, return_index=True, return_inverse=True)
     node = node.ravel()
     joins = np.stack([node[own_at[owner] + shift], node[neighbour_at + shift]], axis=1)
+    del sequence, node, key, owner, neighbour_at
     component = label_components(len(keys), joins)
+    del joins
 
     groups = _ordered_groups(keys, first_use, component)
     boxes = np.concatenate([np.asarray(ends, np.int64), touched])
@@ -124,12 +127,25 @@ def _ordered_groups(keys: np.ndarray, first_use: np.ndarray, component: np.ndarr
     ]
 
 
+#: Indices gathered at a time: a chunk's Python ints are made and freed before the next.
+_CHUNK = 1 << 16
+
+
 def _gather(values: list[int], indices) -> np.ndarray:
-    """``values[i]`` for each index, as an int64 array (one C loop over the list)."""
-    indices = indices.tolist() if isinstance(indices, np.ndarray) else indices
-    if len(indices) < 2:
-        return np.asarray([values[i] for i in indices], np.int64)
-    return np.asarray(itemgetter(*indices)(values), np.int64)
+    """``values[i]`` for each index, as an int64 array (one C loop over the list).
+
+    In chunks, so that millions of indices (a layer of bars crossing another)
+    never exist as Python ints all at once.
+    """
+    if len(indices) <= _CHUNK:
+        indices = indices.tolist() if isinstance(indices, np.ndarray) else indices
+        if len(indices) < 2:
+            return np.asarray([values[i] for i in indices], np.int64)
+        return np.asarray(itemgetter(*indices)(values), np.int64)
+    out = np.empty(len(indices), np.int64)
+    for at in range(0, len(indices), _CHUNK):
+        out[at : at + _CHUNK] = _gather(values, indices[at : at + _CHUNK])
+    return out
 
 
 def _search_sorted_needles(haystack: np.ndarray, needles: np.ndarray) -> np.ndarray:

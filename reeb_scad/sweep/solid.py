@@ -35,6 +35,10 @@ from reeb_scad.sweep.level_groups import LevelGroup, crowded_level_groups
 
 PROGRESS_EVERY = 50_000  # heights between calls of a progress callback
 CROWDED = 256  # boxes starting at one height from which numpy finds the level components
+# ... unless their contacts are more than this: numpy's arrays would cost about 90
+# bytes a contact at once (a layer of bars crossing another: 25 million), where the
+# union-find takes them one by one.
+CROWDED_CONTACTS = 1 << 21
 
 
 @dataclass
@@ -112,6 +116,7 @@ def sweep_solid(
         number = np.cumsum(touched) - 1
         original = perm[kept].tolist()
         sweep = _Sweep(ordered[kept], number[pairs], dims, axis, original)
+        del pairs, dims, number  # what the sweep does not keep goes now: millions of contacts
         result = sweep.run(trace, trace_labels, progress)
         add_lone_boxes(result.graph, ordered[~touched], axis)
         return _renumbered(result, original)
@@ -287,7 +292,7 @@ class _Sweep:
         label, active, ptr, nb = state.label, state.active, state.ptr, state.nb
         for box in starts:
             starting[box] = 1
-        if len(starts) >= CROWDED:
+        if len(starts) >= CROWDED and self._contacts_of(starts) <= CROWDED_CONTACTS:
             return self._crowded_level_groups(k, height, starts, ends)
         keys = UnionFind()
         find, absorb = keys.find, keys.absorb
@@ -319,6 +324,11 @@ class _Sweep:
             for members in keys.to_sets()
         ]
         return groups, witness
+
+    def _contacts_of(self, starts) -> int:
+        """How many face and volume contacts the boxes ``starts`` have."""
+        begin = np.asarray(starts, np.int64)
+        return int((self.indptr[begin + 1] - self.indptr[begin]).sum())
 
     def _crowded_level_groups(self, k: int, height: float, starts, ends):
         """:meth:`_level_groups` with numpy, for a height where many boxes start."""

@@ -151,3 +151,26 @@ def test_a_voxel_layer_is_crowded_and_keeps_its_edge_contacts():
     assert np.array_equal(crowded.graph.arcs, plain.graph.arcs)
     assert len(crowded.weak_contacts) == len(plain.weak_contacts) > 1000
     assert (len(crowded.graph.heights), len(crowded.graph.arcs)) == (802, 801)
+
+
+def test_a_crowded_height_with_too_many_contacts_is_swept_one_by_one():
+    """Two layers of 300 bars crossing (90,000 contacts where the second layer starts):
+    numpy's level components, or the union-find's past the contact budget, alike."""
+    from reeb_scad.sweep import solid
+
+    low = [[[0, 2 * i, 0], [600, 2 * i + 1, 1]] for i in range(300)]
+    high = [[[2 * i, 0, 1], [2 * i + 1, 600, 2]] for i in range(300)]
+    boxes = np.array(low + high, float)
+    saved = solid.CROWDED_CONTACTS
+    try:
+        solid.CROWDED_CONTACTS = 10**9
+        crowded = _swept(boxes, 2, solid.CROWDED)
+        solid.CROWDED_CONTACTS = 1000
+        budget = _swept(boxes, 2, solid.CROWDED)
+    finally:
+        solid.CROWDED_CONTACTS = saved
+    plain = _swept(boxes, 2, 10**9)
+    for name in ("heights", "points", "arcs"):
+        assert np.array_equal(getattr(crowded.graph, name), getattr(plain.graph, name)), name
+        assert np.array_equal(getattr(budget.graph, name), getattr(plain.graph, name)), name
+    assert len(plain.graph.heights) == 300 + 1 + 300  # minima, where the layers meet, maxima
