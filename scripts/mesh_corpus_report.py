@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 CORPUS = ROOT / "tests" / "corpus"
 sys.path.insert(0, str(ROOT / "tests"))
 
-from oracle import close_graphs, pruned  # noqa: E402
+from oracle import close_graphs, contracted, pruned  # noqa: E402
 
 
 def timed(command: list[str], env: dict, limit: float) -> tuple[float, int | None, str]:
@@ -115,6 +115,9 @@ def measure(name: str, env: dict, limit: float, cache: Path | None = None) -> di
                 row["same"] = close_graphs(graph, other, tol)
                 if not row["same"]:  # ties that OpenSCAD's 6 digits make or break
                     row["same_pruned"] = close_graphs(pruned(graph, tol), pruned(other, tol), tol)
+                if not row["same"] and not row["same_pruned"]:  # or its float turns unfold
+                    mine, theirs_ = contracted(graph, tol), contracted(other, tol)
+                    row["same_contracted"] = close_graphs(mine, theirs_, tol)
             else:  # our reader refused OpenSCAD's mesh (CGAL writes edges of 4 faces)
                 row["same"] = None
                 row["their_mesh"] = err.strip().splitlines()[-1].split("error: ")[-1] if err else ""
@@ -140,7 +143,9 @@ def report(rows: list[dict], limit: float) -> str:
         f"for {sum(bool(r.get('same')) for r in meshed)} (OpenSCAD's own mesh is not a closed "
         f"2-manifold for {sum(r.get('same', 0) is None for r in meshed)}; another "
         f"{sum(bool(r.get('same_pruned')) for r in meshed)} are the same once pairs of "
-        "critical points closer than 1e-5 of the size are cancelled);",
+        "critical points closer than 1e-5 of the size are cancelled, and "
+        f"{sum(bool(r.get('same_contracted')) for r in meshed)} once arcs shorter than that "
+        "are contracted);",
         f"- of all files, reeb-scad gives a graph of {sum(r['ours'] == 'graph' for r in rows)}.",
         "",
     ]
@@ -178,6 +183,12 @@ def report(rows: list[dict], limit: float) -> str:
             what = (
                 "graphs differ only by pairs of critical points closer than 1e-5 of the size "
                 "(the same once those are cancelled: ties that OpenSCAD's 6 digits make or break)"
+            )
+        if r.get("same_contracted"):
+            what = (
+                "graphs differ only by arcs shorter than 1e-5 of the size (the same once those "
+                "are contracted: critical points tied in ours that OpenSCAD's mesh spreads "
+                "over less than the tolerance)"
             )
         if r.get("openscad_errors") and r["ours"] == "graph":
             what += f"; OpenSCAD's export left parts out: {r['openscad_errors']}"

@@ -169,3 +169,36 @@ def pruned(graph: nx.MultiDiGraph, tol: float) -> nx.MultiDiGraph:
     for node in g:
         g.nodes[node]["kind"] = node_kind(g.in_degree(node), g.out_degree(node))
     return g
+
+
+def contracted(graph: nx.MultiDiGraph, tol: float) -> nx.MultiDiGraph:
+    """The graph with every arc of height span at most ``tol`` contracted (its upper
+    end merged into its lower one), the loops that leaves on a node dropped, then
+    :func:`pruned`.
+
+    The graph of a model with exact ties (a Menger sponge turned so that a body
+    diagonal is vertical: thousands of vertices at each of a few heights) has
+    degenerate nodes where one level set does several things at once.  A mesh
+    of it whose operands were turned in floats (OpenSCAD's) breaks those ties by
+    a millionth: one split into seven arcs becomes a split into three and one
+    into five, 10^-5 apart, and short loops open between them.  Contracting
+    what is shorter than the tolerance undoes that unfolding; what is longer is
+    kept.
+    """
+    g = nx.MultiDiGraph(graph)
+    height = nx.get_node_attributes(g, "height")
+    while True:
+        short = next(
+            ((u, v) for u, v in g.edges() if u != v and abs(height[u] - height[v]) <= tol), None
+        )
+        if short is None:
+            break
+        keep, gone = short
+        for below, _ in list(g.in_edges(gone)):
+            if below not in (gone, keep):  # the arcs between the two become no loop
+                g.add_edge(below, keep)
+        for _, above in list(g.out_edges(gone)):
+            if above not in (gone, keep):
+                g.add_edge(keep, above)
+        g.remove_node(gone)
+    return pruned(g, tol)

@@ -192,3 +192,34 @@ def test_pruning_cancels_only_pairs_closer_than_the_tolerance():
     assert sorted(d["kind"] for _, d in out.nodes(data=True)) == ["join", "max", "min", "split"]
     assert out.number_of_edges() == 4  # min to split, the loop's two arcs, join to max
     assert pruned(g, tol=1e-7).number_of_nodes() == 6
+
+
+def test_contraction_undoes_a_tie_broken_by_a_millionth():
+    """A split into seven arcs (exact ties) against a split into three and one into
+    five 1e-6 above it with a short loop between them: one graph once arcs shorter
+    than the tolerance are contracted; a longer arc is kept."""
+    import networkx as nx
+    from oracle import close_graphs, contracted
+
+    tied = nx.MultiDiGraph()
+    tied.add_node(0, height=0.0)
+    tied.add_node(1, height=1.0)
+    for top in range(2, 9):
+        tied.add_node(top, height=2.0)
+        tied.add_edge(1, top)
+    tied.add_edge(0, 1)
+    broken = nx.MultiDiGraph()
+    broken.add_node(0, height=0.0)
+    broken.add_node(1, height=1.0)
+    broken.add_node(9, height=1.0 + 1e-6)
+    broken.add_edges_from([(0, 1), (1, 9), (1, 9)])  # the short loop
+    for top in range(2, 9):
+        broken.add_node(top, height=2.0)
+        broken.add_edge(1 if top < 4 else 9, top)
+    for g in (tied, broken):
+        for node in g:
+            g.nodes[node]["kind"] = ""
+    assert not close_graphs(tied, broken, 1e-5)
+    a, b = contracted(tied, 1e-5), contracted(broken, 1e-5)
+    assert close_graphs(a, b, 1e-5) and b.number_of_edges() == 8
+    assert contracted(broken, 1e-7).number_of_nodes() == 10
