@@ -537,3 +537,23 @@ def test_solids_touching_along_an_edge_in_a_mesh_file_are_told_apart(tmp_path):
         done = run(mesh, "--domain", domain)
         assert done.returncode == 0, done.stderr
         assert done.stdout.splitlines()[-1].endswith("0 loops, 2 components"), done.stdout
+
+
+def test_the_command_starts_numpy_with_one_blas_thread_unless_told(monkeypatch, capsys):
+    """``reeb_scad.command.run`` sets OPENBLAS_NUM_THREADS for its own process only
+    where the user has not; importing the library sets nothing."""
+    import reeb_scad
+    from reeb_scad import command
+
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    reeb_scad.parse("cube(1);")
+    assert "OPENBLAS_NUM_THREADS" not in os.environ
+    monkeypatch.setattr(sys, "argv", ["reeb-scad", "--version"])
+    with pytest.raises(SystemExit) as done:
+        command.run()
+    assert done.value.code == 0 and os.environ["OPENBLAS_NUM_THREADS"] == "1"
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "4")
+    with pytest.raises(SystemExit):
+        command.run()
+    assert os.environ["OPENBLAS_NUM_THREADS"] == "4"
+    assert reeb_scad.__version__ in capsys.readouterr().out
