@@ -62,6 +62,7 @@ its progress on standard error.  Exit status: 0 done, 1 bad input or output
 MAX_WARNINGS = 20
 PROGRESS_AFTER = 2.0  # seconds: a sweep that runs this long reports its progress on stderr
 PROGRESS_PERIOD = 2.0  # seconds between reports
+HEARTBEAT_POLL = 0.25  # seconds between the stage reporter's looks at the clock
 NAIVE_WARN = 500  # boxes: beyond, --method naive warns of its cost
 
 
@@ -109,7 +110,7 @@ class _Heartbeat:
 
     def _beat(self) -> None:
         while True:
-            time.sleep(0.25)
+            time.sleep(HEARTBEAT_POLL)
             stage, now = self.stage, time.monotonic()
             if stage is not None and now >= self.next:
                 self.next = now + PROGRESS_PERIOD

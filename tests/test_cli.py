@@ -393,6 +393,7 @@ def test_long_stages_report_progress(tmp_path, monkeypatch, capsys):
     from reeb_scad import cli
 
     monkeypatch.setattr(cli, "PROGRESS_AFTER", 0.0)
+    monkeypatch.setattr(cli, "HEARTBEAT_POLL", 0.002)  # each stage below runs far longer
     model = tmp_path / "many.scad"
     model.write_text(
         "function s(n) = n == 0 ? 0 : n + s(n - 1);\nk = [for (i = [0:300]) s(200)];\n"
