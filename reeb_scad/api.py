@@ -13,6 +13,7 @@ from reeb_scad.gcpause import paused_gc
 from reeb_scad.model import Model, as_boxes
 from reeb_scad.scad import evaluate_tree, parse_program
 from reeb_scad.scad.evaluate import Evaluation, model_of
+from reeb_scad.scad.parse_cache import parse_file_text
 from reeb_scad.scad.parser import read_source
 
 if TYPE_CHECKING:
@@ -22,7 +23,12 @@ __all__ = ["load", "load_tree", "mesh_reeb_graph", "parse", "parse_tree", "reeb_
 
 
 def parse(
-    text: str, filename: str | None = None, *, defines: Iterable[str] = (), on_echo=None
+    text: str,
+    filename: str | None = None,
+    *,
+    defines: Iterable[str] = (),
+    on_echo=None,
+    cache: bool = False,
 ) -> Model:
     """Evaluate OpenSCAD source text to a :class:`~reeb_scad.model.Model`.
 
@@ -39,6 +45,10 @@ def parse(
     on_echo : callable, optional
         Called with each ``ECHO:`` line as ``echo`` makes it (the lines are
         also kept in ``model.echoes``).
+    cache : bool
+        ``text`` is the file ``filename``'s: its syntax tree is looked up in,
+        or kept in, the parse cache (:mod:`reeb_scad.scad.parse_cache`) as
+        the included files' always are.
 
     Returns
     -------
@@ -61,13 +71,20 @@ def parse(
     True
     """
     # The syntax tree is gone once evaluated: the boxes are found without it.
-    return model_of(parse_tree(text, filename, defines=defines, on_echo=on_echo), filename)
+    evaluation = parse_tree(text, filename, defines=defines, on_echo=on_echo, cache=cache)
+    return model_of(evaluation, filename)
 
 
 def parse_tree(
-    text: str, filename: str | None = None, *, defines: Iterable[str] = (), on_echo=None
+    text: str,
+    filename: str | None = None,
+    *,
+    defines: Iterable[str] = (),
+    on_echo=None,
+    cache: bool = False,
 ) -> Evaluation:
-    """Evaluate OpenSCAD source text to its CSG tree, whatever geometry it holds.
+    """Evaluate OpenSCAD source text to its CSG tree, whatever geometry it holds; see
+    :func:`parse`.
 
     Examples
     --------
@@ -76,7 +93,11 @@ def parse_tree(
     >>> to_csg(evaluation.tree).splitlines()[2].strip()
     'sphere($fn = 0, $fa = 12, $fs = 2, r = 2);'
     """
-    return evaluate_tree(parse_program(text, filename), defines, on_echo=on_echo)
+    if cache and filename is not None:
+        program = parse_file_text(text, filename)
+    else:
+        program = parse_program(text, filename)
+    return evaluate_tree(program, defines, on_echo=on_echo)
 
 
 def load(path: str | Path, *, defines: Iterable[str] = (), on_echo=None) -> Model:
@@ -85,12 +106,13 @@ def load(path: str | Path, *, defines: Iterable[str] = (), on_echo=None) -> Mode
     Raises :class:`~reeb_scad.errors.InputFileError` when the file cannot be
     read or is not UTF-8.
     """
-    return parse(read_source(path), str(path), defines=defines, on_echo=on_echo)
+    return parse(read_source(path), str(path), defines=defines, on_echo=on_echo, cache=True)
 
 
 def load_tree(path: str | Path, *, defines: Iterable[str] = (), on_echo=None) -> Evaluation:
     """Read a file and evaluate it to its CSG tree; see :func:`parse_tree`."""
-    return parse_tree(read_source(path), str(path), defines=defines, on_echo=on_echo)
+    text = read_source(path)
+    return parse_tree(text, str(path), defines=defines, on_echo=on_echo, cache=True)
 
 
 def reeb_graph(

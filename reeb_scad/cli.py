@@ -55,7 +55,8 @@ through a shared face or volume, never through an edge or corner alone.  The
 solid graph follows the cross-sections; the surface graph follows their
 boundary curves, which is what mesh methods compute (the two differ where a
 cross-section has a hole).  A sweep running longer than two seconds reports
-its progress on standard error.  Exit status: 0 done, 1 bad input or output
+its progress on standard error.  Parsed files are kept in ~/.cache/reeb-scad
+(REEB_SCAD_CACHE=off keeps none).  Exit status: 0 done, 1 bad input or output
 (or, with --compare, methods that disagree for no known reason), 2 bad usage.
 """
 
@@ -304,7 +305,7 @@ def _run(args: argparse.Namespace) -> int:
     parser_module.MAX_INPUT = args.max_input * 2**20  # for included files too
     with _stage("reading the model"):
         text, name = _source(args.model, parser_module.MAX_INPUT)
-    options = {"defines": args.defines, "on_echo": _echo}
+    options = {"defines": args.defines, "on_echo": _echo, "cache": args.model != "-"}
     if args.csg is not None and not any(getattr(args, name) is not None for name in WRITERS):
         return _write_csg_only(args, text, name, options)
     with _stage("evaluating the program"):

@@ -17,6 +17,19 @@ ROOT = Path(__file__).resolve().parents[1]
 MODELS = ROOT / "models"
 
 
+@pytest.fixture(autouse=True, scope="session")
+def _own_parse_cache(tmp_path_factory):
+    """The run's parse cache is a folder of its own, never the user's ~/.cache
+    (set in the environment, so the command-line runs share it)."""
+    before = os.environ.get("REEB_SCAD_CACHE")
+    os.environ["REEB_SCAD_CACHE"] = str(tmp_path_factory.mktemp("parse-cache"))
+    yield
+    if before is None:
+        del os.environ["REEB_SCAD_CACHE"]
+    else:
+        os.environ["REEB_SCAD_CACHE"] = before
+
+
 @pytest.fixture
 def models_dir() -> Path:
     return MODELS

@@ -90,6 +90,9 @@ class NumberVector(Vector):
             self._items = number_vector_items(self.text, self.pos)
         return self._items
 
+    def __reduce__(self):  # pickled as made: its items are built again when asked
+        return (NumberVector, (self.values, self.text, self.pos))
+
 
 @dataclass(slots=True, eq=False)
 class Range:

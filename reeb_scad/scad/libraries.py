@@ -5,8 +5,10 @@ of ``OPENSCADPATH`` (separated by ``:``), then in the user library folder
 (``~/.local/share/OpenSCAD/libraries``) and the installed one
 (``/usr/share/openscad/libraries``).  A file not found is a positioned
 warning, as in OpenSCAD, and the statement adds nothing.  Each file is read
-and parsed once per run; a ``use``d file is evaluated once, in a scope of its
-own, and only its functions and modules are seen by the file that uses it.
+and parsed once per run (its syntax tree kept between runs by
+:mod:`reeb_scad.scad.parse_cache`); a ``use``d file is evaluated once, in a
+scope of its own, and only its functions and modules are seen by the file
+that uses it.
 """
 
 from __future__ import annotations
@@ -17,7 +19,8 @@ from typing import TYPE_CHECKING
 
 from reeb_scad.errors import InputFileError
 from reeb_scad.scad import ast
-from reeb_scad.scad.parser import parse_program, read_source
+from reeb_scad.scad.parse_cache import parse_file_text
+from reeb_scad.scad.parser import read_source
 from reeb_scad.scad.scope import Scope
 
 if TYPE_CHECKING:
@@ -57,7 +60,7 @@ class Libraries:
         key = path.resolve()
         program = self._programs.get(key)
         if program is None:
-            program = parse_program(read_source(path), str(path))
+            program = parse_file_text(read_source(path), str(path))
             self._programs[key] = program
         return program
 
