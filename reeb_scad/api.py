@@ -11,9 +11,7 @@ import numpy as np
 from reeb_scad import methods
 from reeb_scad.gcpause import paused_gc
 from reeb_scad.model import Model, as_boxes
-from reeb_scad.scad import evaluate_tree, parse_program
-from reeb_scad.scad.evaluate import Evaluation, model_of
-from reeb_scad.scad.parse_cache import parse_file_text
+from reeb_scad.scad.evaluate import Evaluation, evaluate_source, model_of
 from reeb_scad.scad.parser import read_source
 
 if TYPE_CHECKING:
@@ -93,11 +91,7 @@ def parse_tree(
     >>> to_csg(evaluation.tree).splitlines()[2].strip()
     'sphere($fn = 0, $fa = 12, $fs = 2, r = 2);'
     """
-    if cache and filename is not None:
-        program = parse_file_text(text, filename)
-    else:
-        program = parse_program(text, filename)
-    return evaluate_tree(program, defines, on_echo=on_echo)
+    return evaluate_source(text, filename, defines, on_echo=on_echo, cache=cache)
 
 
 def load(path: str | Path, *, defines: Iterable[str] = (), on_echo=None) -> Model:

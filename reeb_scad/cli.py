@@ -11,19 +11,23 @@ import threading
 import time
 from collections.abc import Sequence
 from functools import cache
+from typing import TYPE_CHECKING
 
-from reeb_scad import api, methods
+from reeb_scad import methods
 from reeb_scad.axes import axis_index
 from reeb_scad.csg.writer import to_csg
 from reeb_scad.errors import Diagnostic, ReebScadError, UnsupportedError
 from reeb_scad.gcpause import paused_gc
-from reeb_scad.mesh.files import is_mesh_file
+from reeb_scad.mesh.suffixes import is_mesh_file
 from reeb_scad.methods import DOMAINS, METHODS
-from reeb_scad.model import Model
 from reeb_scad.readwrite import WRITERS, write_outputs
 from reeb_scad.scad import parser as parser_module
+from reeb_scad.scad.evaluate import evaluate_source, model_of
 from reeb_scad.scad.parser import decode_source, read_limited, read_source
 from reeb_scad.text import summary
+
+if TYPE_CHECKING:
+    from reeb_scad.model import Model
 
 EXAMPLES = """\
 examples:
@@ -308,8 +312,8 @@ def _run(args: argparse.Namespace) -> int:
     options = {"defines": args.defines, "on_echo": _echo, "cache": args.model != "-"}
     if args.csg is not None and not any(getattr(args, name) is not None for name in WRITERS):
         return _write_csg_only(args, text, name, options)
-    with _stage("evaluating the program"):
-        model = api.parse(text, name, **options)
+    with _stage("evaluating the program"):  # numpy is loaded once the tree is made
+        model = model_of(evaluate_source(text, name, **options), name)
     del text
     meshed = args.method == "mesh" or (args.method == methods.AUTO and model.curved is not None)
     if args.csg is None and not meshed and not args.compare:
@@ -340,7 +344,7 @@ def _run_mesh_file(args: argparse.Namespace) -> int:
 def _write_csg_only(args: argparse.Namespace, text: str, name: str, options: dict) -> int:
     """``--csg`` alone: the evaluated tree is written and no graph is computed."""
     with _stage("evaluating the program"):
-        evaluation = api.parse_tree(text, name, **options)
+        evaluation = evaluate_source(text, name, **options)
     if not _report(evaluation.warnings, args.strict):
         return 1
     write_outputs([(args.csg, to_csg(evaluation.tree).encode())], sys.stdout.buffer, inputs=(name,))

@@ -7,6 +7,7 @@ caller's process.
 
 from __future__ import annotations
 
+import gc
 import os
 import sys
 
@@ -18,4 +19,10 @@ def run() -> None:
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
     from reeb_scad.cli import main
 
-    sys.exit(main())
+    try:
+        status = main()
+    finally:
+        # At exit Python collects every object the run made, and then the process
+        # frees them all anyway: frozen, they are skipped (0.33 -> 0.25 s on a cube).
+        gc.freeze()
+    sys.exit(status)

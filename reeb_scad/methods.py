@@ -8,6 +8,11 @@ boundary curves).  Every method returns one :class:`MethodResult`: the
 the command line and ``--compare`` all read :data:`METHODS`; a new method
 is one entry.
 
+The command line builds its options from this table before it knows what a
+run needs, so the module loads no numpy: the graph, the model and the sweeps
+are imported where they are used (``--csg`` alone then starts in half the
+time).
+
 >>> list(METHODS)
 ['sweep', 'naive', 'mesh']
 >>> METHODS["naive"].domains, METHODS["mesh"].reads_meshes
@@ -27,17 +32,16 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from reeb_scad.axes import AXES, axis_index, plane_axes
 from reeb_scad.errors import Diagnostic
 from reeb_scad.gcpause import paused_gc
-from reeb_scad.graph import ArrayGraph, RawGraph, build_arrays, contract_flat_arcs
-from reeb_scad.model import Model
 from reeb_scad.text import number, plural
 
 if TYPE_CHECKING:
     import networkx as nx
+
+    from reeb_scad.graph import ArrayGraph, RawGraph
+    from reeb_scad.model import Model
 
 DOMAINS = ("solid", "surface")
 
@@ -83,6 +87,8 @@ class MethodResult:
     def arrays(self) -> ArrayGraph:
         """The user-facing graph (:func:`~reeb_scad.graph.build_arrays`), with the
         diagnostics in ``graph.graph["warnings"]``: what the writers read."""
+        from reeb_scad.graph import build_arrays
+
         graph = build_arrays(
             self.raw,
             axis=AXES[self.axis],
@@ -183,6 +189,8 @@ def choose(subject) -> tuple[str, str]:
     >>> choose(parse("translate([1, 0, 0])\\n  sphere(1);", "ball.scad"))
     ('mesh', 'mesh: sphere() at ball.scad:2:3')
     """
+    from reeb_scad.model import Model
+
     if not isinstance(subject, Model):
         return "mesh", "mesh: a mesh file"
     if subject.curved is None:
@@ -310,7 +318,9 @@ def _naive(model: Model, axis: int, domain: str, options: Options) -> MethodResu
 
 
 def _mesh(subject, axis: int, domain: str, options: Options) -> MethodResult:
+    from reeb_scad.graph import contract_flat_arcs
     from reeb_scad.mesh.ascending import ascending_paths
+    from reeb_scad.model import Model
 
     diagnostics = []
     if isinstance(subject, Model):
@@ -331,6 +341,8 @@ def _mesh(subject, axis: int, domain: str, options: Options) -> MethodResult:
 
 def _naive_reason(model: Model, axis: int) -> str:
     """Two boxes meeting face to face through a plane: the paper's blind spot."""
+    import numpy as np
+
     pairs, dims = model.contacts
     faces = pairs[dims == 2]
     boxes = model.boxes

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from reeb_scad.graph import KINDS, component_count, loop_count
-
 if TYPE_CHECKING:
     import networkx as nx
 
@@ -20,6 +18,8 @@ def number(value: float) -> str:
 
 def summary(graph: nx.MultiDiGraph, title: str | None = None) -> str:
     """Nodes in height order with kind, height, arcs below and above, and totals."""
+    from reeb_scad.graph import KINDS, component_count, loop_count  # numpy: only here
+
     axis = graph.graph.get("axis", "z")
     lines = []
     if title:

@@ -1,5 +1,6 @@
 """The reeb-scad command: exit codes, messages, stdout and stderr, atomic outputs."""
 
+import gc
 import json
 import os
 import re
@@ -495,6 +496,31 @@ def test_the_command_line_starts_without_networkx_or_the_mesh_libraries(tmp_path
     assert json.loads((tmp_path / "g.json").read_text())["nodes"][0]["kind"] == "min"
 
 
+def test_the_tree_alone_is_written_without_numpy(tmp_path):
+    """``--csg`` alone, ``--help`` and a syntax error need no boxes: numpy (half of
+    the start-up) is not loaded for them."""
+    (tmp_path / "m.scad").write_text("include <lib.scad>\nrotate(30) cylinder(1);\n")
+    (tmp_path / "lib.scad").write_text("module m() cube(1);\n")
+    (tmp_path / "bad.scad").write_text("cube(1)\n}")
+    script = (
+        "import sys, contextlib, io\n"
+        "from reeb_scad.cli import main\n"
+        "assert main(['m.scad', '--csg', 'm.csg']) == 0\n"
+        "with contextlib.redirect_stderr(io.StringIO()):\n"
+        "    assert main(['bad.scad', '--csg', 'bad.csg']) == 1\n"
+        "    assert main(['bad.scad']) == 1\n"
+        "with contextlib.suppress(SystemExit), contextlib.redirect_stdout(io.StringIO()):\n"
+        "    main(['--help'])\n"
+        "loaded = {'numpy', 'networkx', 'reeb_scad.graph', 'reeb_scad.model'} & set(sys.modules)\n"
+        "assert not loaded, loaded\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    assert "cylinder($fn = 0" in (tmp_path / "m.csg").read_text()
+
+
 def test_triangles_folded_by_printed_digits_are_dropped_with_a_warning(tmp_path):
     """OpenSCAD prints 6 significant digits: two corners of a sliver can print alike.
     Here vertex 4 prints as vertex 0 and splits the edge 0-1 of a tetrahedron; once
@@ -553,8 +579,11 @@ def test_the_command_starts_numpy_with_one_blas_thread_unless_told(monkeypatch, 
     with pytest.raises(SystemExit) as done:
         command.run()
     assert done.value.code == 0 and os.environ["OPENBLAS_NUM_THREADS"] == "1"
+    assert gc.get_freeze_count() > 0  # the run's objects, left to the process's exit
+    gc.unfreeze()
     monkeypatch.setenv("OPENBLAS_NUM_THREADS", "4")
     with pytest.raises(SystemExit):
         command.run()
+    gc.unfreeze()
     assert os.environ["OPENBLAS_NUM_THREADS"] == "4"
     assert reeb_scad.__version__ in capsys.readouterr().out

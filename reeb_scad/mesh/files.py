@@ -14,13 +14,6 @@ from reeb_scad.text import plural
 #: beyond this, only vertices that are equal are merged.
 _MERGE_REACH = 1e10
 
-MESH_SUFFIXES = (".off", ".stl", ".obj", ".ply", ".glb", ".gltf", ".3mf", ".dae")
-
-
-def is_mesh_file(path: str | Path) -> bool:
-    return Path(path).suffix.lower() in MESH_SUFFIXES
-
-
 def load_mesh(path: str | Path, warnings: list[Diagnostic] | None = None) -> TriangleMesh:
     """Read a closed triangle mesh; duplicate vertices are merged.
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import io
 
 from reeb_scad.errors import Diagnostic, warning_lines
-from reeb_scad.graph import as_networkx
 from reeb_scad.readwrite.writer import Writer
 
 
@@ -13,6 +12,8 @@ def to_graphml(graph, picture=None) -> bytes:
     """The graph as GraphML (UTF-8 XML): attribute lists, such as the warnings,
     become one string each, a line per item."""
     import networkx as nx
+
+    from reeb_scad.graph import as_networkx  # numpy, only when GraphML is written
 
     copy = as_networkx(graph).copy()
     for key, value in list(copy.graph.items()):

@@ -18,17 +18,18 @@ import sys
 import threading
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import numpy as np
-
-from reeb_scad.csg.boxes import tree_boxes
 from reeb_scad.csg.tree import Node
 from reeb_scad.errors import Diagnostic, ScadRuntimeError, ScadSyntaxError, UnsupportedError
-from reeb_scad.model import Model
 from reeb_scad.scad import ast
 from reeb_scad.scad.interpreter import Interpreter
 from reeb_scad.scad.libraries import Libraries
+from reeb_scad.scad.parse_cache import parse_file_text
 from reeb_scad.scad.parser import parse_program
+
+if TYPE_CHECKING:
+    from reeb_scad.model import Model
 
 _STACK_BYTES = 512 * 2**20
 _RECURSION_LIMIT = 200_000
@@ -61,6 +62,20 @@ def evaluate_tree(
     return Evaluation(tree, tuple(interpreter.warnings), tuple(interpreter.echo_lines))
 
 
+def evaluate_source(
+    text: str,
+    file: str | None = None,
+    defines: Iterable[str] = (),
+    *,
+    on_echo: Callable[[str], None] | None = None,
+    cache: bool = False,
+) -> Evaluation:
+    """Parse and run source text; ``cache``: it is the file ``file``'s text, whose syntax
+    tree the parse cache (:mod:`~reeb_scad.scad.parse_cache`) may hold."""
+    program = parse_file_text(text, file) if cache and file else parse_program(text, file)
+    return evaluate_tree(program, defines, on_echo=on_echo)
+
+
 def evaluate(program: ast.Program, defines: Iterable[str] = (), **options) -> Model:
     """Evaluate a program to the :class:`~reeb_scad.model.Model` of its boxes."""
     return model_of(evaluate_tree(program, defines, **options), program.file)
@@ -72,6 +87,12 @@ def model_of(evaluation: Evaluation, file: str | None) -> Model:
     Apart from :func:`evaluate` so that a caller done with the syntax tree
     can let it go first (for 10^6 statements, a gigabyte).
     """
+    # Here, not at the top: the tree alone (``--csg``) needs neither numpy nor boxes.
+    import numpy as np
+
+    from reeb_scad.csg.boxes import tree_boxes
+    from reeb_scad.model import Model
+
     try:
         found = _deep(lambda: tree_boxes(evaluation.tree), file)
     except UnsupportedError as exc:  # not boxes: the mesh route reads the tree
