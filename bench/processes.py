@@ -15,8 +15,14 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: The children's environment: this source tree, Debian's tools, no screen.
-ENV = {"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin", "MPLBACKEND": "Agg"}
+#: The children's environment: this source tree, Debian's tools, no screen, and no
+#: parse cache (every run parses its program: the figures are the front end's own).
+ENV = {
+    "PYTHONPATH": str(ROOT),
+    "PATH": "/usr/bin:/bin",
+    "MPLBACKEND": "Agg",
+    "REEB_SCAD_CACHE": "off",
+}
 
 # Runs its arguments and prints the child's status and peak memory (KB).
 _WRAPPER = (
