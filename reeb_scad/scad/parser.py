@@ -26,6 +26,7 @@ from reeb_scad.scad.literal_calls import decode_statements
 # Decimal exponents beyond this are settled without building huge integers:
 # larger literals overflow a double, smaller ones are zero.
 _MAX_EXPONENT = 10_000
+_TENS = [10**k for k in range(300)]
 
 
 def grammar_text() -> str:
@@ -47,8 +48,13 @@ def parse_number(text: str) -> int | Fraction | None:
     >>> parse_number("12"), parse_number("0.25"), parse_number("1e400"), parse_number("1e-20000")
     (12, Fraction(1, 4), None, 0)
     """
-    if len(text) < 300 and text.isdigit():  # the common case, at once
-        return int(text)
+    if len(text) < 300:  # the common cases, at once: 12 and 12.375 (far within range)
+        if text.isdigit():
+            return int(text)
+        whole, point, decimals = text.partition(".")
+        digits = whole + decimals
+        if point and digits.isdigit() and digits.isascii():
+            return Fraction(int(digits), _TENS[len(decimals)]) if decimals else int(digits)
     mantissa, _, exponent_text = text.lower().partition("e")
     whole, _, decimals = mantissa.partition(".")
     significant = (whole + decimals).lstrip("0")
@@ -124,11 +130,13 @@ class _Builder(Transformer):
         super().__init__()
         self.file: str | None = None
         self._vector_values: dict[str, tuple] = {}
+        self._number_values: dict[str, object] = {}
 
     def begin(self, file: str | None) -> None:
         """Start a parse of ``file``: positions name it, and nothing read before is kept."""
         self.file = file
         self._vector_values = {}
+        self._number_values = {}
 
     def _pos(self, token: Token) -> SourcePos:
         return SourcePos(self.file, token.line, token.column)
@@ -283,7 +291,8 @@ class _Builder(Transformer):
         """
         values = self._vector_values.get(text)
         if values is None:
-            values = self._vector_values[text] = number_vector_values(text)
+            values = number_vector_values(text, self._number_values)
+            self._vector_values[text] = values
         if values is _OUT_OF_RANGE:  # the item that overflows is reported where it is
             return ast.Vector(number_vector_items(text, pos), pos)
         return ast.NumberVector(values, text, pos)
@@ -346,11 +355,12 @@ class _Run(list):
 _OUT_OF_RANGE = ()  # number_vector_values of a vector with a literal beyond a double
 
 
-def number_vector_values(text: str) -> tuple:
+def number_vector_values(text: str, known: dict | None = None) -> tuple:
     """The exact values of a number-vector token ``[1, -2.5, 3]``.
 
     Integers are ints and other values Fractions, as evaluating each literal
-    gives; :data:`_OUT_OF_RANGE` when a literal overflows a double.
+    gives; :data:`_OUT_OF_RANGE` when a literal overflows a double.  ``known``
+    holds the values of literals read before (a generated model repeats them).
     """
     body = text[1:-1]
     if "." not in body and "e" not in body and "E" not in body:
@@ -359,18 +369,29 @@ def number_vector_values(text: str) -> tuple:
         except ValueError:  # "- 7": a blank after the sign
             pass
     values = []
+    known = {} if known is None else known
     for piece in body.split(","):
         literal = piece.strip(_BLANKS)
-        negative = literal.startswith("-")
-        if negative:
-            literal = literal[1:].lstrip(_BLANKS)
-        value = parse_number(literal)
+        value = known.get(literal)
         if value is None:
-            return _OUT_OF_RANGE
-        if type(value) is not int and value.denominator == 1:
-            value = value.numerator
-        values.append(-value if negative else value)
+            value = known[literal] = _vector_item(literal)
+            if value is None:
+                return _OUT_OF_RANGE
+        values.append(value)
     return tuple(values)
+
+
+def _vector_item(literal: str) -> int | Fraction | None:
+    """The value of one item of a number vector, ``-2.5``; ``None`` beyond a double."""
+    negative = literal.startswith("-")
+    if negative:
+        literal = literal[1:].lstrip(_BLANKS)
+    value = parse_number(literal)
+    if value is None:
+        return None
+    if type(value) is not int and value.denominator == 1:
+        value = value.numerator
+    return -value if negative else value
 
 
 def number_vector_items(text: str, pos: SourcePos) -> tuple[ast.Expr, ...]:

@@ -3,10 +3,12 @@
 from fractions import Fraction
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from reeb_scad.errors import ReebScadError
 from reeb_scad.scad import ast, decode_source, parse_program
-from reeb_scad.scad.parser import parse_number
+from reeb_scad.scad.parser import number_vector_values, parse_number
 
 
 def only(text):
@@ -33,6 +35,24 @@ def only(text):
 )
 def test_numbers_are_exact(text, value):
     assert parse_number(text) == value
+
+
+_DIGITS = st.text("0123456789", max_size=12)
+
+
+@given(whole=_DIGITS, decimals=_DIGITS, point=st.booleans(), exponent=st.integers(-30, 30))
+def test_decimal_literals_are_their_exact_rationals(whole, decimals, point, exponent):
+    """The fast reading of ``12.375`` and the general one (with an exponent) agree
+    with Python's exact Fraction of the text; a whole value is an int within a vector."""
+    text = whole + ("." if point else "") + (decimals if point else "")
+    if not text.strip(".") or text == ".":
+        return
+    for literal in (text, f"{text}e{exponent}"):
+        assert parse_number(literal) == Fraction(literal)
+    vector = f"[{text}, -{text}, {text}]"
+    values = number_vector_values(vector, {})
+    assert values == (Fraction(text), -Fraction(text), Fraction(text))
+    assert all(type(v) is int for v in values) == (Fraction(text).denominator == 1)
 
 
 @pytest.mark.parametrize("text", ["1e400", "2e308", "1e99999999999"])
