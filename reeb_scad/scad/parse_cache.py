@@ -7,7 +7,8 @@ and ``use``) is looked up first.  The folder is ``$REEB_SCAD_CACHE`` when set
 ``~/.cache/reeb-scad/parsed``.
 
 An entry is one file per source path, so the folder grows with the files
-read, not with their edits.  It starts with a digest of the path, the text
+read, not with their edits; past :data:`MAX_ENTRIES` the entries used least
+lately are removed (a hit touches its entry).  It starts with a digest of the path, the text
 and the parser's own source (grammar, syntax tree classes, literal reader),
 so an edited file, a new reeb-scad or another Python misses and is parsed
 again.  The cache never changes an outcome: a file that does not parse is
@@ -33,6 +34,8 @@ from reeb_scad.scad.parser import parse_program
 
 #: The longest text stored (characters).
 MAX_CACHED_CHARS = 2**20
+#: The most entries kept; past it, a store removes the quarter used least lately.
+MAX_ENTRIES = 4096
 _DIGEST = 32  # bytes of blake2b at the head of each entry
 
 
@@ -87,9 +90,12 @@ def _load(entry: Path, digest: bytes) -> ast.Program | None:
                 return None
             with paused_gc():  # a tree is acyclic: collections only slow the load
                 program = pickle.load(stream)
+        if type(program) is not ast.Program:
+            return None
+        os.utime(entry)  # used now: the last to be pruned
     except Exception:  # noqa: BLE001 - a missing, partial or foreign entry is a miss
         return None
-    return program if type(program) is ast.Program else None
+    return program
 
 
 def _store(entry: Path, digest: bytes, program: ast.Program) -> None:
@@ -105,9 +111,26 @@ def _store(entry: Path, digest: bytes, program: ast.Program) -> None:
             stream.write(payload)
         os.replace(temporary, entry)
         temporary = None
+        _prune(entry.parent)
     except Exception:  # noqa: BLE001 - a cache that cannot be written is no cache
         pass
     finally:
         if temporary is not None:
             with contextlib.suppress(OSError):
                 os.unlink(temporary)
+
+
+def _prune(folder: Path) -> None:
+    """Past :data:`MAX_ENTRIES` entries, remove those used least lately down to 3/4 of it."""
+    with os.scandir(folder) as listing:
+        entries = [e for e in listing if e.name.endswith(".pickle")]
+    if len(entries) <= MAX_ENTRIES:
+        return
+    used = []
+    for found in entries:
+        with contextlib.suppress(OSError):  # another run may have removed it
+            used.append((found.stat().st_mtime_ns, found.path))
+    used.sort()
+    for _, path in used[: len(used) - MAX_ENTRIES * 3 // 4]:
+        with contextlib.suppress(OSError):
+            os.unlink(path)

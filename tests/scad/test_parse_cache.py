@@ -109,6 +109,28 @@ def test_a_program_that_does_not_parse_is_not_stored(cache):
     assert not folder.exists() or not any(folder.iterdir())
 
 
+def test_past_its_size_the_cache_drops_the_entries_used_least_lately(cache, monkeypatch):
+    import os
+
+    folder, parses = cache
+    monkeypatch.setattr(parse_cache, "MAX_ENTRIES", 4)
+    for name in "abcd":
+        parse_cache.parse_file_text("cube(1);", f"{name}.scad")
+    for age, entry in enumerate(sorted(folder.iterdir(), key=lambda e: e.stat().st_mtime_ns)):
+        os.utime(entry, ns=(age * 10**9, age * 10**9))  # a, b, c, d: oldest first
+    oldest = {entry.name: entry.stat().st_mtime_ns for entry in folder.iterdir()}
+    assert sorted(oldest.values()) == [0, 10**9, 2 * 10**9, 3 * 10**9]
+    parse_cache.parse_file_text("cube(1);", "a.scad")  # a hit: a is used now
+    assert len(parses) == 4
+    parse_cache.parse_file_text("cube(1);", "e.scad")  # five entries: down to three
+    assert len(list(folder.iterdir())) == 3
+    for name in "ade":
+        parse_cache.parse_file_text("cube(1);", f"{name}.scad")
+    assert len(parses) == 5  # a, d and e were kept
+    parse_cache.parse_file_text("cube(1);", "b.scad")
+    assert parses[-1] == "b.scad" and len(parses) == 6  # b was not
+
+
 def test_the_cache_folder_follows_the_environment():
     home = {"HOME": "/home/u"}
     assert parse_cache.cache_folder(home) == Path("/home/u/.cache/reeb-scad/parsed")
