@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 
 from reeb_scad.csg.tree import Node
 from reeb_scad.errors import Diagnostic, ScadRuntimeError, ScadSyntaxError, UnsupportedError
+from reeb_scad.gcpause import survivors_frozen
 from reeb_scad.scad import ast
 from reeb_scad.scad.interpreter import Interpreter
 from reeb_scad.scad.libraries import Libraries
@@ -58,7 +59,8 @@ def evaluate_tree(
     """
     overrides = tuple(_define(text) for text in defines)
     interpreter = Interpreter(libraries, on_echo)
-    tree = _deep(lambda: interpreter.run(program, overrides), program.file)
+    with survivors_frozen():  # the tree's nodes, looked at by one collection each
+        tree = _deep(lambda: interpreter.run(program, overrides), program.file)
     return Evaluation(tree, tuple(interpreter.warnings), tuple(interpreter.echo_lines))
 
 
