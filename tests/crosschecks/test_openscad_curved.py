@@ -249,7 +249,14 @@ def check_against_openscad(source: str, kind: str, workdir) -> None:
         # A long thin outline moves by its length times the rounding: more than 1e-4
         # of its volume.
         # abs: OpenSCAD writes a polyhedron given inside out as it is; we turn it out.
-        assert printed.volume() == pytest.approx(abs(theirs.volume()), rel=1e-4)
+        # Vertices that move by tol move the volume by up to the area times tol: a
+        # sliver's volume is far below its area (found: a text cut by a sphere).
+        corners = printed.vertices[printed.triangles]
+        area = 0.5 * np.linalg.norm(
+            np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1
+        ).sum()
+        expected = abs(theirs.volume())
+        assert printed.volume() == pytest.approx(expected, rel=1e-4, abs=area * tol)
     assert np.allclose(ours.vertices.min(axis=0), theirs.vertices.min(axis=0), atol=tol)
     assert np.allclose(ours.vertices.max(axis=0), theirs.vertices.max(axis=0), atol=tol)
     assert _genera(ours) == _genera(theirs)  # the parts, and the genus of each
