@@ -477,21 +477,30 @@ def test_a_flat_mesh_is_warned_of(tmp_path):
     assert "the mesh encloses no volume" in run(tilted).stderr
 
 
+def _fresh_main(calls: str, absent: set[str], folder) -> subprocess.CompletedProcess:
+    """``calls`` of ``main`` in a fresh interpreter in ``folder``, which then fails
+    if any module of ``absent`` was loaded."""
+    script = (
+        "import sys, contextlib, io\n"
+        "from reeb_scad.cli import main\n"
+        f"{calls}"
+        f"loaded = set({sorted(absent)!r}) & set(sys.modules)\n"
+        "assert not loaded, loaded\n"
+    )
+    return subprocess.run(
+        [sys.executable, "-c", script], cwd=folder, capture_output=True, text=True
+    )
+
+
 def test_the_command_line_starts_without_networkx_or_the_mesh_libraries(tmp_path):
     """Start-up is most of a small model's time: networkx is loaded for the API's
     graphs and the drawings only, manifold3d and trimesh for meshes only."""
     (tmp_path / "m.scad").write_text("cube(1); translate([1, 0, 0]) cube(1);")
-    script = (
-        "import sys\n"
-        "from reeb_scad.cli import main\n"
+    calls = (
         "for outputs in ([], ['--json', 'g.json', '--dot', 'g.dot'], ['--csg', 'm.csg']):\n"
         "    assert main(['m.scad', *outputs]) == 0\n"
-        "loaded = {'networkx', 'manifold3d', 'trimesh', 'matplotlib'} & set(sys.modules)\n"
-        "assert not loaded, loaded\n"
     )
-    done = subprocess.run(
-        [sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True
-    )
+    done = _fresh_main(calls, {"networkx", "manifold3d", "trimesh", "matplotlib"}, tmp_path)
     assert done.returncode == 0, done.stderr
     assert json.loads((tmp_path / "g.json").read_text())["nodes"][0]["kind"] == "min"
 
@@ -502,21 +511,16 @@ def test_the_tree_alone_is_written_without_numpy(tmp_path):
     (tmp_path / "m.scad").write_text("include <lib.scad>\nrotate(30) cylinder(1);\n")
     (tmp_path / "lib.scad").write_text("module m() cube(1);\n")
     (tmp_path / "bad.scad").write_text("cube(1)\n}")
-    script = (
-        "import sys, contextlib, io\n"
-        "from reeb_scad.cli import main\n"
+    calls = (
         "assert main(['m.scad', '--csg', 'm.csg']) == 0\n"
         "with contextlib.redirect_stderr(io.StringIO()):\n"
         "    assert main(['bad.scad', '--csg', 'bad.csg']) == 1\n"
         "    assert main(['bad.scad']) == 1\n"
         "with contextlib.suppress(SystemExit), contextlib.redirect_stdout(io.StringIO()):\n"
         "    main(['--help'])\n"
-        "loaded = {'numpy', 'networkx', 'reeb_scad.graph', 'reeb_scad.model'} & set(sys.modules)\n"
-        "assert not loaded, loaded\n"
     )
-    done = subprocess.run(
-        [sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True
-    )
+    absent = {"numpy", "networkx", "reeb_scad.graph", "reeb_scad.model"}
+    done = _fresh_main(calls, absent, tmp_path)
     assert done.returncode == 0, done.stderr
     assert "cylinder($fn = 0" in (tmp_path / "m.csg").read_text()
 
