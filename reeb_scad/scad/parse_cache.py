@@ -8,13 +8,14 @@ and ``use``) is looked up first.  The folder is ``$REEB_SCAD_CACHE`` when set
 
 An entry is one file per source path, so the folder grows with the files
 read, not with their edits; past :data:`MAX_ENTRIES` the entries used least
-lately are removed (a hit touches its entry).  It starts with a digest of the path, the text
-and the parser's own source (grammar, syntax tree classes, literal reader),
-so an edited file, a new reeb-scad or another Python misses and is parsed
-again.  The cache never changes an outcome: a file that does not parse is
-not stored, and an entry that cannot be read or written is passed over
-without a word.  Texts over :data:`MAX_CACHED_CHARS` are not stored either:
-those are generated models, which parse faster than their trees unpickle.
+lately are removed (a hit touches its entry).  It starts with a digest of
+the path, the text and the parser's own source (grammar, syntax tree
+classes, literal reader), so an edited file, a new reeb-scad or another
+Python misses and is parsed again.  The cache never changes an outcome: a
+file that does not parse is not stored, and an entry that cannot be read or
+written is passed over without a word.  Texts over :data:`MAX_CACHED_CHARS`
+are not stored either: those are generated models, which parse faster than
+their trees unpickle.
 """
 
 from __future__ import annotations
@@ -55,8 +56,9 @@ def parse_file_text(text: str, file: str) -> ast.Program:
     folder = cache_folder()
     if folder is None or len(text) > MAX_CACHED_CHARS:
         return parse_program(text, file)
-    entry = folder / (_digest(file.encode("utf-8", "surrogatepass")).hex() + ".pickle")
-    digest = _digest(file.encode("utf-8", "surrogatepass"), text.encode("utf-8", "surrogatepass"))
+    name = file.encode("utf-8", "surrogatepass")
+    entry = folder / (_digest(name).hex() + ".pickle")
+    digest = _digest(name, text.encode("utf-8", "surrogatepass"))
     program = _load(entry, digest)
     if program is None:
         program = parse_program(text, file)
