@@ -46,7 +46,7 @@ examples:
   reeb-scad model.scad --png model.png     the model beside its Reeb graph
   reeb-scad models/torus.scad --axis y --trace
                                            the sweep step by step (the paper's Figure 8)
-  reeb-scad model.off                      a mesh file (.off .stl .obj .ply): mesh method
+  reeb-scad model.off                      a mesh file (.stl .obj .ply .3mf .amf too): mesh method
   cat model.scad | reeb-scad -             read the model from standard input
   reeb-scad model.scad --csg out.csg       the evaluated CSG tree, as OpenSCAD's .csg
   reeb-scad model.scad -D size=3           override an assignment, as OpenSCAD's -D
@@ -144,7 +144,8 @@ def build_parser() -> argparse.ArgumentParser:
         allow_abbrev=False,  # --ax is no option: a typo should not pass for one
     )
     parser.add_argument(
-        "model", help="the .scad file, a mesh file (.off .stl .obj .ply), or - for standard input"
+        "model",
+        help="the .scad file, a mesh file (.off .stl .obj .ply .3mf .amf), or - for standard input",
     )
     _add_graph_options(parser)
     _add_output_options(parser)
@@ -326,7 +327,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _run_mesh_file(args: argparse.Namespace) -> int:
-    """A mesh file (.off .stl .obj .ply): read, checked, and its graph written."""
+    """A mesh file (.off .stl .obj .ply .3mf .amf): read, checked, and its graph written."""
     from reeb_scad.mesh.files import load_mesh
 
     read_warnings: list[Diagnostic] = []

@@ -14,6 +14,7 @@ from reeb_scad.text import plural
 #: beyond this, only vertices that are equal are merged.
 _MERGE_REACH = 1e10
 
+
 def load_mesh(path: str | Path, warnings: list[Diagnostic] | None = None) -> TriangleMesh:
     """Read a closed triangle mesh; duplicate vertices are merged.
 
@@ -36,6 +37,8 @@ def load_mesh(path: str | Path, warnings: list[Diagnostic] | None = None) -> Tri
         read = read_off(data)
         if read is not None:
             return _closed_mesh(*read, name, warnings=warnings)
+    if kind == "AMF":
+        return _closed_mesh(*_amf_triangles(name), name, kind, warnings)
     try:
         loaded = trimesh.load(name, force="mesh", process=False)
     except Exception:  # trimesh raises many kinds on malformed files, none of them ours
@@ -89,6 +92,22 @@ def _closed_mesh(
         return validated_mesh(vertices, faces, "the mesh")
     except ReebScadError as exc:
         raise type(exc)(exc.message, file=name) from None
+
+
+def _amf_triangles(name: str) -> tuple[np.ndarray, np.ndarray]:
+    """All the objects of an AMF file as one set of triangles (each object closed)."""
+    from reeb_scad.mesh.amf import AmfError, read_amf
+
+    try:
+        objects = read_amf(name)
+    except (AmfError, OSError) as exc:
+        raise InputFileError(f"cannot read the mesh: {exc}", file=name) from None
+    offsets = np.cumsum([0] + [len(v) for v, _ in objects])
+    vertices = np.concatenate([v for v, _ in objects] or [np.zeros((0, 3))])
+    triangles = np.concatenate(
+        [t + offset for (_, t), offset in zip(objects, offsets)] or [np.zeros((0, 3), np.int64)]
+    )
+    return vertices, triangles
 
 
 def read_off(data: bytes) -> tuple[np.ndarray, np.ndarray] | None:

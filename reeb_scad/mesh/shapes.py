@@ -214,6 +214,8 @@ def import_(mesher, node: Node):
     if not path.is_file():
         mesher._warn(f"Can't open import file '{path}', import() at line skipped", node.pos)
         return None
+    if path.suffix.lower() == ".amf":
+        return _amf(path, node)
     try:
         loaded = trimesh.load(str(path), force="mesh", process=False)
     except Exception:
@@ -221,6 +223,23 @@ def import_(mesher, node: Node):
     if not isinstance(loaded, trimesh.Trimesh) or not len(loaded.faces):
         return None
     return manifold_of(loaded.vertices, loaded.faces, node, orient=True)
+
+
+def _amf(path: Path, node: Node):
+    """An AMF file's objects, each a solid, in one union (as OpenSCAD joins them)."""
+    from manifold3d import Manifold, OpType
+
+    from reeb_scad.mesh.amf import AmfError, read_amf
+
+    try:
+        objects = read_amf(path)
+    except (AmfError, OSError) as exc:
+        raise BadValueError(f"import(): cannot read the AMF file {path}: {exc}", node.pos) from None
+    parts = [manifold_of(v, t, node, orient=True) for v, t in objects]
+    parts = [p for p in parts if p is not None]
+    if not parts:
+        return None
+    return Manifold.batch_boolean(parts, OpType.Add) if len(parts) > 1 else parts[0]
 
 
 def surface(mesher, node: Node):

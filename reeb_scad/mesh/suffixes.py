@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-MESH_SUFFIXES = (".off", ".stl", ".obj", ".ply", ".glb", ".gltf", ".3mf", ".dae")
+MESH_SUFFIXES = (".off", ".stl", ".obj", ".ply", ".glb", ".gltf", ".3mf", ".amf", ".dae")
 
 
 def is_mesh_file(path: str | Path) -> bool:
