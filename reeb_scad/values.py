@@ -256,8 +256,9 @@ def _vector_product(a: tuple, b: tuple, warn):
 
 
 def divide(a, b, warn: Warn | None = None):
-    if type(a) is int and type(b) is int and b and not a % b:
-        return a // b  # exact and whole: no Fraction to build
+    if type(a) is int and type(b) is int and b:
+        # exact: whole at once, else one Fraction made in lowest terms
+        return a // b if not a % b else Fraction(a, b)
     if is_number(a) and is_number(b):
         if type(a) is not float and type(b) is not float and b != 0:
             return normalized(Fraction(a) / b)

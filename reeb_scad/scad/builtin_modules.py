@@ -21,6 +21,7 @@ from reeb_scad import values as v
 from reeb_scad.csg.tree import IDENTITY, Node, translation
 from reeb_scad.scad import ast
 from reeb_scad.scad.builtin_functions import cos_degrees, exact_sqrt, sin_degrees
+from reeb_scad.scad.closures import build_closure, once
 from reeb_scad.scad.scope import Scope
 
 _FRAGMENTS = ("$fn", "$fa", "$fs")
@@ -100,29 +101,46 @@ def plain_arguments(interpreter, call, scope: Scope, names: tuple[str, ...]) -> 
     """
     if not PLAIN_ARGUMENTS:
         return None
+    plans = interpreter.plain_bindings
+    plan = plans.get(call)
+    if plan is None:
+        plan = _plain_binding(interpreter, call, names)
+        if once(interpreter, call):  # kept from the call's second run on, as closures are
+            plans[call] = plan
+    if plan is False:
+        return None
+    bound = {}
+    for name, run in plan:
+        value = run(scope)
+        if value is not None:
+            bound[name] = value
+    return bound
+
+
+def _plain_binding(interpreter, call, names: tuple[str, ...]):
+    """``(parameter name, argument's closure)`` pairs of a call whose arguments bind
+    plainly (see :func:`plain_arguments`), else ``False``; the same for every run of
+    the call, so it is worked out once."""
     arguments = call.arguments
     if len(arguments) > len(names):
-        return None
+        return False
     given: list[str] = []
     named = False
     for k, argument in enumerate(arguments):
         name = argument.name
         if name is None:
             if named:
-                return None  # a positional argument after a named one
+                return False  # a positional argument after a named one
             given.append(names[k])
         elif name in given or name not in names:
-            return None
+            return False
         else:
             named = True
             given.append(name)
-    bound = {}
-    evaluate = interpreter.eval
-    for name, argument in zip(given, arguments):
-        value = evaluate(argument.value, scope)
-        if value is not None:
-            bound[name] = value
-    return bound
+    return tuple(
+        (name, build_closure(interpreter, argument.value))
+        for name, argument in zip(given, arguments)
+    )
 
 
 def cube(interpreter, call, scope):

@@ -11,12 +11,12 @@ elimination does, so deep recursion of that kind never grows the stack.
 
 from __future__ import annotations
 
-import operator
 from collections.abc import Callable, Iterator
 
 from reeb_scad import values as v
-from reeb_scad.errors import BadValueError, ScadRuntimeError, SourcePos
+from reeb_scad.errors import ScadRuntimeError, SourcePos
 from reeb_scad.scad import ast
+from reeb_scad.scad.closures import COMPREHENSIONS, compiled
 from reeb_scad.scad.scope import Scope
 
 #: OpenSCAD 2021.01 stops a recursion when its stack runs low: measured, at about
@@ -36,22 +36,18 @@ class Expressions:
         self.depth = 0  # nested function calls
         self.module_depth = 0
         self.echo_lines: list[str] = []
-        self._dispatch: dict[type, Callable] = {
-            ast.Number: self._number,
-            ast.String: lambda e, s: e.value,
-            ast.Bool: lambda e, s: e.value,
-            ast.Undef: lambda e, s: None,
-            ast.Variable: self._variable,
+        #: What each syntax node compiles to, made on first use (:mod:`.closures`).
+        self.closures: dict = {}
+        #: Built-in module calls whose arguments bind plainly, worked out once a call
+        #: (:func:`~reeb_scad.scad.builtin_modules.plain_arguments`).
+        self.plain_bindings: dict = {}
+        self.seen: set = set()  # nodes asked for once: the second time, kept
+        #: The kinds :mod:`.closures` leaves to methods here (and the rare forms of two
+        #: it compiles: vectors with list comprehensions, calls of an expression).
+        self.dispatch: dict[type, Callable] = {
             ast.Vector: self._vector,
-            ast.NumberVector: lambda e, s: e.values,
             ast.Range: self._range,
-            ast.Negate: lambda e, s: v.negate(self.eval(e.operand, s), self._warner(e.pos)),
-            ast.Plus: lambda e, s: self.eval(e.operand, s),
-            ast.Not: lambda e, s: not v.truthy(self.eval(e.operand, s)),
-            ast.Binary: self._binary,
-            ast.Ternary: self._ternary,
             ast.FunctionCall: self._call,
-            ast.Index: self._index,
             ast.Member: self._member,
             ast.Let: self._let,
             ast.Assert: self._assert,
@@ -73,58 +69,10 @@ class Expressions:
     # -- expressions ----------------------------------------------------------------------
 
     def eval(self, expr, scope: Scope):
-        return self._dispatch[type(expr)](expr, scope)
-
-    def _warner(self, pos: SourcePos) -> Callable[[str], None]:
-        return lambda message: self.warn(message, pos)
-
-    def _number(self, expr: ast.Number, scope: Scope):
-        value = expr.value
-        if value is None:
-            # OpenSCAD's lexer drops such a literal without a word; we stop instead.
-            raise BadValueError(
-                f"number {expr.text} is out of range (larger than a double)", expr.pos
-            )
-        if value.denominator == 1:
-            return value.numerator
-        return value
-
-    def _variable(self, expr: ast.Variable, scope: Scope):
-        value = scope.lookup(expr.name, _MISSING)
-        if value is _MISSING:
-            if expr.name == "PI":
-                return v.math.pi
-            self.warn(f"Ignoring unknown variable '{expr.name}'", expr.pos)
-            return None
-        return value
-
-    def _binary(self, expr: ast.Binary, scope: Scope):
-        op = expr.op
-        if op == "&&":
-            return v.truthy(self.eval(expr.left, scope)) and v.truthy(self.eval(expr.right, scope))
-        if op == "||":
-            return v.truthy(self.eval(expr.left, scope)) or v.truthy(self.eval(expr.right, scope))
-        a = self.eval(expr.left, scope)
-        b = self.eval(expr.right, scope)
-        if type(a) is int and type(b) is int:  # exact, and what v's functions give, at once
-            at_once = _INTEGER_OPERATORS.get(op)
-            if at_once is not None:
-                return at_once(a, b)
-        if op == "==":
-            return v.equal(a, b)
-        if op == "!=":
-            return not v.equal(a, b)
-        warn = self._warner(expr.pos)
-        if op in ("<", "<=", ">", ">="):
-            return v.less(op, a, b, warn)
-        return _ARITHMETIC[op](a, b, warn)
-
-    def _ternary(self, expr: ast.Ternary, scope: Scope):
-        branch = expr.then if v.truthy(self.eval(expr.condition, scope)) else expr.otherwise
-        return self.eval(branch, scope)
-
-    def _index(self, expr: ast.Index, scope: Scope):
-        return v.index(self.eval(expr.target, scope), self.eval(expr.index, scope))
+        run = self.closures.get(expr)
+        if run is None:
+            run = compiled(self, expr)
+        return run(scope)
 
     def _member(self, expr: ast.Member, scope: Scope):
         target = self.eval(expr.target, scope)
@@ -201,16 +149,16 @@ class Expressions:
         items = []
         for item in expr.items:
             kind = type(item)
-            if kind in _COMPREHENSIONS:
+            if kind in COMPREHENSIONS:
                 items.extend(self._generate(item, scope))
             else:
-                items.append(self._dispatch[kind](item, scope))
+                items.append(self.eval(item, scope))
         return tuple(items)
 
     def _generate(self, element, scope: Scope) -> Iterator:
         """The values a list-comprehension element puts into its vector."""
         kind = type(element)
-        if kind not in _COMPREHENSIONS:
+        if kind not in COMPREHENSIONS:
             yield self.eval(element, scope)
         elif kind is ast.ForElement:
             for inner in self.bindings(element.arguments, scope, element.pos):
@@ -223,7 +171,7 @@ class Expressions:
         elif kind is ast.EachElement:
             value = (
                 self.eval(element.body, scope)
-                if type(element.body) not in _COMPREHENSIONS
+                if type(element.body) not in COMPREHENSIONS
                 else tuple(self._generate(element.body, scope))
             )
             if type(value) in (tuple, str, v.Range):
@@ -401,34 +349,6 @@ def _definition(function):
 
 _MISSING = object()
 
-_COMPREHENSIONS = frozenset(
-    {ast.ForElement, ast.ForCElement, ast.IfElement, ast.EachElement, ast.LetElement}
-)
-
-_ARITHMETIC = {
-    "+": v.add,
-    "-": v.subtract,
-    "*": v.multiply,
-    "/": v.divide,
-    "%": v.modulo,
-    "^": v.power,
-}
-
-
-#: Operators whose value on two ints is Python's (not %, whose sign is C's, nor / or ^).
-_INTEGER_OPERATORS = {
-    "+": operator.add,
-    "-": operator.sub,
-    "*": operator.mul,
-    "<": operator.lt,
-    "<=": operator.le,
-    ">": operator.gt,
-    ">=": operator.ge,
-    "==": operator.eq,
-    "!=": operator.ne,
-}
-
-
 def unparse(expr) -> str:
     """An expression written back as OpenSCAD writes it in messages: ``(1 == 2)``."""
     kind = type(expr)
@@ -464,7 +384,7 @@ def unparse(expr) -> str:
         return f"{unparse(expr.target)}.{expr.name}"
     if kind is ast.NumberVector:
         kind = ast.Vector
-    if kind is ast.Vector and all(type(i) not in _COMPREHENSIONS for i in expr.items):
+    if kind is ast.Vector and all(type(i) not in COMPREHENSIONS for i in expr.items):
         return "[" + ", ".join(unparse(i) for i in expr.items) + "]"
     if kind is ast.Range:
         step = "" if expr.step is None else f" : {unparse(expr.step)}"
