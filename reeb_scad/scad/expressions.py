@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator
 from reeb_scad import values as v
 from reeb_scad.errors import ScadRuntimeError, SourcePos
 from reeb_scad.scad import ast
-from reeb_scad.scad.closures import COMPREHENSIONS, compiled
+from reeb_scad.scad.closures import COMPREHENSIONS, build_closure, compiled, once
 from reeb_scad.scad.scope import Scope
 
 #: OpenSCAD 2021.01 stops a recursion when its stack runs low: measured, at about
@@ -41,6 +41,8 @@ class Expressions:
         #: Built-in module calls whose arguments bind plainly, worked out once a call
         #: (:func:`~reeb_scad.scad.builtin_modules.plain_arguments`).
         self.plain_bindings: dict = {}
+        #: How user functions and modules bind a call's arguments (:meth:`bind`).
+        self.binding_plans: dict = {}
         self.seen: set = set()  # nodes asked for once: the second time, kept
         #: The kinds :mod:`.closures` leaves to methods here (and the rare forms of two
         #: it compiles: vectors with list comprehensions, calls of an expression).
@@ -299,6 +301,17 @@ class Expressions:
             dynamic = Scope(None, dynamic=caller)
             dynamic.values = home.dollars
         frame = Scope(home, dynamic=dynamic)
+        plan = self._binding_plan(parameters, arguments)
+        if plan is not None:  # no argument can warn: each value goes where the plan says
+            dollars, given = {}, {}
+            for is_dollar, name, run in plan[0]:
+                (dollars if is_dollar else given)[name] = run(caller)
+            values = frame.values
+            values.update(dollars)
+            values.update(given)
+            for name, default in plan[1]:
+                values[name] = None if default is None else self.eval(default, home)
+            return frame
         given, dollars = self.match_arguments(tuple(p.name for p in parameters), arguments, caller)
         frame.values.update(dollars)
         frame.values.update(given)
@@ -308,6 +321,39 @@ class Expressions:
                     None if parameter.default is None else self.eval(parameter.default, home)
                 )
         return frame
+
+    def _binding_plan(self, parameters, arguments):
+        """How :meth:`bind` binds ``arguments`` to ``parameters`` when none of them can
+        warn: ``((is $, name, closure) per argument, (name, default) per parameter not
+        given)``, worked out once a call site and definition; ``None`` otherwise."""
+        key = (id(parameters), id(arguments))
+        kept = self.binding_plans.get(key)
+        if kept is not None and kept[0] is parameters and kept[1] is arguments:
+            return kept[2]
+        names = tuple(p.name for p in parameters)
+        steps, given, positional = [], set(), 0
+        plan = None
+        for argument in arguments:
+            name = argument.name
+            if name is None:
+                if positional >= len(names):
+                    break  # too many: match_arguments warns
+                name, positional = names[positional], positional + 1
+                steps.append((False, name, build_closure(self, argument.value)))
+                given.add(name)
+            elif name[:1] == "$":
+                steps.append((True, name, build_closure(self, argument.value)))
+            elif name in names and name not in given:
+                steps.append((False, name, build_closure(self, argument.value)))
+                given.add(name)
+            else:
+                break  # given twice, or not a parameter: match_arguments warns
+        else:
+            defaults = tuple((p.name, p.default) for p in parameters if p.name not in given)
+            plan = (tuple(steps), defaults)
+        if once(self, arguments):
+            self.binding_plans[key] = (parameters, arguments, plan)
+        return plan
 
     def match_arguments(self, names: tuple[str, ...], arguments, scope: Scope, quiet=False):
         """``(values by parameter name, $ arguments)`` of a call, evaluated in ``scope``.
