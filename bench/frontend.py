@@ -105,6 +105,26 @@ def stages(path: Path) -> tuple[float, float, int]:
     return float(parse), float(evaluate), int(boxes)
 
 
+#: Runs of each command, the two taking turns; the fastest of each is kept, since on a
+#: shared machine a run is only ever slowed.  A row whose first run is longer than
+#: ``LONG`` seconds is run once.
+ROUNDS = 3
+LONG = 10.0
+
+
+def best_of(ours: list[str], theirs: list[str] | None, work: Path):
+    """The fastest of :data:`ROUNDS` whole-process runs of ours and of theirs, in turns."""
+    mine, other = [], []
+    for round_ in range(ROUNDS):
+        mine.append(whole_process(ours, work))
+        if theirs is not None:
+            other.append(whole_process(theirs, work))
+        if round_ == 0 and mine[0][0] > LONG:
+            break
+    fastest = lambda runs: min(runs, key=lambda run: run[0]) if runs else None  # noqa: E731
+    return fastest(mine), fastest(other)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=HERE)
@@ -117,10 +137,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         work = Path(folder)
         for label, path in write_programs(work, million=not args.skip_million):
-            parse, evaluate, boxes = stages(path)
+            runs = [stages(path)]
+            while len(runs) < ROUNDS and runs[0][0] + runs[0][1] <= LONG:
+                runs.append(stages(path))
+            parse, evaluate, boxes = min(r[0] for r in runs), min(r[1] for r in runs), runs[0][2]
             ours_cli = [sys.executable, "-m", "reeb_scad", str(path), "--json", "out.json"]
-            cli = whole_process(ours_cli, work)
-            ours = whole_process([openscad, "-o", "out.csg", str(path)], work) if openscad else None
+            theirs_cli = [openscad, "-o", "out.csg", str(path)] if openscad else None
+            cli, ours = best_of(ours_cli, theirs_cli, work)
             rows.append((label, boxes, parse, evaluate, cli, ours))
             theirs = f"{ours[0]:.2f} s" if ours else "no openscad"
             print(
@@ -136,6 +159,8 @@ def main() -> None:
         "`reeb-scad FILE --json out.json` as a whole process (start-up, parse,",
         "evaluation, the sweep, the JSON), and OpenSCAD's is `openscad -o out.csg FILE`",
         "(Debian's 2021.01); the parse cache is off, so each run parses its file.",
+        f"Each command runs {ROUNDS} times, ours and OpenSCAD's in turns, and the fastest",
+        f"run of each is shown (once, for a row whose first run takes over {LONG:.0f} s).",
         "Ratio: the command line's time over OpenSCAD's (below 1:",
         "reeb-scad is faster). The goal: below 1 on every row, and 10^6 statements end",
         "to end in under 60 s and 4 GB.",
