@@ -506,6 +506,7 @@ def resize(interpreter, call, scope):
     if v.is_number(size):
         size = (size,) * 3
     size = tuple((*size, 0, 0, 0)[:3]) if type(size) is tuple else (0, 0, 0)
+    size = tuple(x if v.is_number(x) else 0 for x in size)  # OpenSCAD reads others as 0
     auto = bound.get("auto", False)
     auto = (  # 0 or 1 per axis, as OpenSCAD keeps and writes them
         tuple(int(v.truthy(a)) for a in (*auto, False, False, False)[:3])

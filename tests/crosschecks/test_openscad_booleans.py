@@ -57,6 +57,7 @@ PROGRAMS = {
     "scaled": "scale([2, -1, 0.5]) difference() { cube(4); translate([1, 1, 1]) cube([2, 2, 4]); }",
     "resized": "resize([6, 0, 0], auto = true) difference() { cube([3, 2, 2]); cube(1); }",
     "resize one axis": "resize([0, 0, 9]) translate([1, 1, 1]) cube([2, 4, 8]);",
+    "resize by no number": "resize([undef, 0, 0], auto = true) cube([1, 2, 3]);",
     "hull of a stack": "hull() { cube(2); translate([0, 0, 2]) cube(2); }",
     "multmatrix": "multmatrix([[0, 0, 2, 1], [1, 0, 0, 0], [0, -1, 0, 3]]) cube([1, 2, 3]);",
     "empty first child": (

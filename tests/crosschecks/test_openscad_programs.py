@@ -140,6 +140,7 @@ PROGRAMS = [
     "multmatrix([[1, 0, 0, 2], [0, 1, 0, 3], [0, 0, 1, 4], [0, 0, 0, 1]]) cube(); "
     "multmatrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]) cube();",
     "resize([2, 3, 4]) cube(); resize([2, 0, 0], auto = true) sphere(1);",
+    'resize([undef, 0, 0], auto = true) cube([1, 2, 3]); resize([true, "a", 2]) cube();',
     'color("red") cube(); color([0, 1, 0]) cube(); color("blue", 0.5) cube(); '
     'color([1, 0, 0, 0.3]) cube(); color("#ff8000") cube();',
     "union() { cube(); sphere(); } difference() { cube(2); cube(1); } intersection() { cube(); }",
