@@ -460,7 +460,27 @@ def _parser() -> tuple[Lark, _Builder]:
     lark = Lark(
         grammar_text(), parser="lalr", transformer=builder, maybe_placeholders=True, cache=True
     )
+    _keep_lexer_patterns(lark)
     return lark, builder
+
+
+def _keep_lexer_patterns(lark: Lark) -> None:
+    """Give the lexers of every parser state the compiled patterns kept between runs
+    (:mod:`~reeb_scad.scad.regex_cache`), in the cache folder of the time they compile."""
+    from reeb_scad.scad.regex_cache import PatternCache
+
+    lexer = getattr(lark.parser, "lexer", None)
+    patterns = PatternCache(_lexer_folder)
+    for state_lexer in [*getattr(lexer, "lexers", {}).values(), getattr(lexer, "root_lexer", None)]:
+        if state_lexer is not None and getattr(state_lexer, "_scanner", True) is None:
+            state_lexer.re = patterns  # a scanner not yet built: it will compile with these
+
+
+def _lexer_folder():
+    from reeb_scad.scad.parse_cache import cache_folder
+
+    folder = cache_folder()
+    return None if folder is None else folder / "lexer"
 
 
 def decode_source(data: bytes, file: str | None = None) -> str:

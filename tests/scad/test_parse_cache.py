@@ -27,6 +27,11 @@ def dump(node):
     return node
 
 
+def entries(folder: Path) -> list[Path]:
+    """The parsed files kept in ``folder`` (the lexer keeps its patterns beside them)."""
+    return sorted(folder.glob("*.pickle")) if folder.exists() else []
+
+
 @pytest.fixture
 def cache(tmp_path, monkeypatch):
     """A cache folder of the test's own, and a count of the parses that ran."""
@@ -52,7 +57,7 @@ def test_a_stored_tree_is_the_parsed_tree_and_is_read_back(cache):
     folder, parses = cache
     first = parse_cache.parse_file_text(SOURCE, "m.scad")
     second = parse_cache.parse_file_text(SOURCE, "m.scad")
-    assert parses == ["m.scad"] and len(list(folder.iterdir())) == 1
+    assert parses == ["m.scad"] and len(entries(folder)) == 1
     assert first is not second and dump(second) == dump(parse_program(SOURCE, "m.scad"))
 
 
@@ -61,9 +66,9 @@ def test_an_edited_file_is_parsed_again_in_the_same_entry(cache):
     parse_cache.parse_file_text("cube(1);", "m.scad")
     program = parse_cache.parse_file_text("cube(2);", "m.scad")
     assert program.body[0].arguments[0].value.value == 2
-    assert parses == ["m.scad", "m.scad"] and len(list(folder.iterdir())) == 1
+    assert parses == ["m.scad", "m.scad"] and len(entries(folder)) == 1
     parse_cache.parse_file_text("cube(2);", "other.scad")  # positions name the file
-    assert parses[-1] == "other.scad" and len(list(folder.iterdir())) == 2
+    assert parses[-1] == "other.scad" and len(entries(folder)) == 2
 
 
 @pytest.mark.parametrize("damage", ["truncated", "foreign", "not a tree", "empty"])
@@ -72,7 +77,7 @@ def test_a_broken_entry_is_a_miss_and_is_written_again(cache, damage):
 
     folder, parses = cache
     expected = dump(parse_cache.parse_file_text(SOURCE, "m.scad"))
-    (entry,) = folder.iterdir()
+    (entry,) = entries(folder)
     data = entry.read_bytes()
     broken = {
         "truncated": data[: len(data) // 2],
@@ -106,7 +111,7 @@ def test_a_program_that_does_not_parse_is_not_stored(cache):
     folder, _ = cache
     with pytest.raises(ScadSyntaxError, match=r"m.scad:2:1"):
         parse_cache.parse_file_text("cube(1)\n}", "m.scad")
-    assert not folder.exists() or not any(folder.iterdir())
+    assert not entries(folder)
 
 
 def test_past_its_size_the_cache_drops_the_entries_used_least_lately(cache, monkeypatch):
@@ -116,14 +121,14 @@ def test_past_its_size_the_cache_drops_the_entries_used_least_lately(cache, monk
     monkeypatch.setattr(parse_cache, "MAX_ENTRIES", 4)
     for name in "abcd":
         parse_cache.parse_file_text("cube(1);", f"{name}.scad")
-    for age, entry in enumerate(sorted(folder.iterdir(), key=lambda e: e.stat().st_mtime_ns)):
+    for age, entry in enumerate(sorted(entries(folder), key=lambda e: e.stat().st_mtime_ns)):
         os.utime(entry, ns=(age * 10**9, age * 10**9))  # a, b, c, d: oldest first
-    oldest = {entry.name: entry.stat().st_mtime_ns for entry in folder.iterdir()}
+    oldest = {entry.name: entry.stat().st_mtime_ns for entry in entries(folder)}
     assert sorted(oldest.values()) == [0, 10**9, 2 * 10**9, 3 * 10**9]
     parse_cache.parse_file_text("cube(1);", "a.scad")  # a hit: a is used now
     assert len(parses) == 4
     parse_cache.parse_file_text("cube(1);", "e.scad")  # five entries: down to three
-    assert len(list(folder.iterdir())) == 3
+    assert len(entries(folder)) == 3
     for name in "ade":
         parse_cache.parse_file_text("cube(1);", f"{name}.scad")
     assert len(parses) == 5  # a, d and e were kept
