@@ -101,21 +101,30 @@ def _load(entry: Path, digest: bytes) -> ast.Program | None:
 
 
 def _store(entry: Path, digest: bytes, program: ast.Program) -> None:
-    """Write the entry whole (a temporary file renamed over it) or not at all."""
+    try:
+        with paused_gc():
+            payload = pickle.dumps(program, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # noqa: BLE001 - a tree that does not pickle is not kept
+        return
+    if store_whole(entry, digest, payload):
+        _prune(entry.parent)
+
+
+def store_whole(entry: Path, *chunks: bytes) -> bool:
+    """Write a cache entry whole (a temporary file renamed over it) or not at all;
+    whether it was written (a cache that cannot be written is no cache)."""
     temporary = None
     try:
         entry.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
-        with paused_gc():
-            payload = pickle.dumps(program, protocol=pickle.HIGHEST_PROTOCOL)
         handle, temporary = tempfile.mkstemp(dir=entry.parent, prefix=".", suffix=".part")
         with os.fdopen(handle, "wb") as stream:
-            stream.write(digest)
-            stream.write(payload)
+            for chunk in chunks:
+                stream.write(chunk)
         os.replace(temporary, entry)
         temporary = None
-        _prune(entry.parent)
-    except Exception:  # noqa: BLE001 - a cache that cannot be written is no cache
-        pass
+        return True
+    except OSError:
+        return False
     finally:
         if temporary is not None:
             with contextlib.suppress(OSError):

@@ -19,13 +19,10 @@ match.
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import marshal
-import os
 import re
 import sys
-import tempfile
 from array import array
 from collections.abc import Callable
 from pathlib import Path
@@ -37,7 +34,7 @@ class PatternCache:
     """``re``, with :meth:`compile` answered from compiled code kept in the folder
     ``folder()`` names at the time (``None``: no cache, ``re.compile`` alone).
 
-    >>> import tempfile
+    >>> import os, tempfile
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     first = PatternCache(lambda: Path(folder)).compile(r"(?P<A>a+)|(?P<B>b+)")
     ...     again = PatternCache(lambda: Path(folder)).compile(r"(?P<A>a+)|(?P<B>b+)")
@@ -115,24 +112,14 @@ class PatternCache:
         return made
 
     def _store(self, folder: Path, pattern, flags: int, entry: tuple) -> None:
-        """Write the entry whole (a temporary file renamed over it) or not at all."""
-        temporary = None
+        from reeb_scad.scad.parse_cache import store_whole
+
+        final_flags, code, groups, groupindex, indexgroup = entry
         try:
-            final_flags, code, groups, groupindex, indexgroup = entry
             payload = marshal.dumps(
                 (final_flags, array("I", code).tobytes(), groups, groupindex, indexgroup)
             )
-            path, digest = self._entry(folder, pattern, flags)
-            folder.mkdir(mode=0o700, parents=True, exist_ok=True)
-            handle, temporary = tempfile.mkstemp(dir=folder, prefix=".", suffix=".part")
-            with os.fdopen(handle, "wb") as stream:
-                stream.write(digest)
-                stream.write(payload)
-            os.replace(temporary, path)
-            temporary = None
-        except Exception:  # noqa: BLE001 - a cache that cannot be written is no cache
-            pass
-        finally:
-            if temporary is not None:
-                with contextlib.suppress(OSError):
-                    os.unlink(temporary)
+        except (ValueError, OverflowError):  # nothing marshal or a 32-bit array holds
+            return
+        path, digest = self._entry(folder, pattern, flags)
+        store_whole(path, digest, payload)
