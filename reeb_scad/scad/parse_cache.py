@@ -107,7 +107,8 @@ def _store(entry: Path, digest: bytes, program: ast.Program) -> None:
     except Exception:  # noqa: BLE001 - a tree that does not pickle is not kept
         return
     if store_whole(entry, digest, payload):
-        _prune(entry.parent)
+        with contextlib.suppress(OSError):  # the folder may go while it is listed
+            _prune(entry.parent)
 
 
 def store_whole(entry: Path, *chunks: bytes) -> bool:
