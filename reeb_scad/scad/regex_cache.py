@@ -57,7 +57,8 @@ class PatternCache:
             if folder is None:
                 made = re.compile(pattern, flags)
             else:
-                made = self._loaded(folder, *key) or self._compiled(folder, *key)
+                entry = _entry(folder, *key)
+                made = _loaded(entry, pattern) or _compiled(entry, *key)
             self._made[key] = made
         return made
 
@@ -67,59 +68,64 @@ class PatternCache:
     def __getattr__(self, name: str):  # whatever else Lark asks of the module
         return getattr(re, name)
 
-    def _entry(self, folder: Path, pattern, flags: int) -> tuple[Path, bytes]:
-        text = pattern if isinstance(pattern, bytes) else pattern.encode("utf-8", "surrogatepass")
-        hashed = hashlib.blake2b(sys.version.encode(), digest_size=_DIGEST)
-        hashed.update(type(pattern).__name__.encode() + b"\0" + str(flags).encode() + b"\0")
-        hashed.update(text)
-        digest = hashed.digest()
-        return folder / f"{digest[:16].hex()}.re", digest
 
-    def _loaded(self, folder: Path, pattern, flags: int) -> re.Pattern | None:
-        import _sre
+def _entry(folder: Path, pattern, flags: int) -> tuple[Path, bytes]:
+    """The file that keeps ``pattern``'s code, and the digest at its head."""
+    text = pattern if isinstance(pattern, bytes) else pattern.encode("utf-8", "surrogatepass")
+    hashed = hashlib.blake2b(sys.version.encode(), digest_size=_DIGEST)
+    hashed.update(type(pattern).__name__.encode() + b"\0" + str(flags).encode() + b"\0")
+    hashed.update(text)
+    digest = hashed.digest()
+    return folder / f"{digest[:16].hex()}.re", digest
 
-        try:
-            path, digest = self._entry(folder, pattern, flags)
-            data = path.read_bytes()
-            if data[:_DIGEST] != digest:
-                return None
-            final_flags, code, groups, groupindex, indexgroup = marshal.loads(data[_DIGEST:])
-            words = array("I")
-            words.frombytes(code)
-            code = words.tolist()
-            return _sre.compile(pattern, final_flags, code, groups, groupindex, indexgroup)
-        except Exception:  # noqa: BLE001 - missing, partial, foreign: compiled afresh
+
+def _loaded(entry: tuple[Path, bytes], pattern) -> re.Pattern | None:
+    import _sre
+
+    path, digest = entry
+    try:
+        data = path.read_bytes()
+        if data[:_DIGEST] != digest:
             return None
+        final_flags, code, groups, groupindex, indexgroup = marshal.loads(data[_DIGEST:])
+        words = array("I")
+        words.frombytes(code)
+        code = words.tolist()
+        return _sre.compile(pattern, final_flags, code, groups, groupindex, indexgroup)
+    except Exception:  # noqa: BLE001 - missing, partial, foreign: compiled afresh
+        return None
 
-    def _compiled(self, folder: Path, pattern, flags: int) -> re.Pattern:
-        """``re.compile``'s work, done as it does it, with the code kept on the way."""
-        try:
-            import _sre
-            from re import _compiler, _parser
 
-            parsed = _parser.parse(pattern, flags)
-            code = _compiler._code(parsed, flags)
-            state = parsed.state
-            indexgroup = [None] * state.groups
-            for name, index in state.groupdict.items():
-                indexgroup[index] = name
-            entry = (flags | state.flags, code, state.groups - 1, dict(state.groupdict),
-                     tuple(indexgroup))  # fmt: skip
-            made = _sre.compile(pattern, *entry)
-        except Exception:  # noqa: BLE001 - re's internals differ here: no cache
-            return re.compile(pattern, flags)
-        self._store(folder, pattern, flags, entry)
-        return made
+def _compiled(entry: tuple[Path, bytes], pattern, flags: int) -> re.Pattern:
+    """``re.compile``'s work, done as it does it, with the code kept on the way."""
+    try:
+        import _sre
+        from re import _compiler, _parser
 
-    def _store(self, folder: Path, pattern, flags: int, entry: tuple) -> None:
-        from reeb_scad.scad.parse_cache import store_whole
+        parsed = _parser.parse(pattern, flags)
+        code = _compiler._code(parsed, flags)
+        state = parsed.state
+        indexgroup = [None] * state.groups
+        for name, index in state.groupdict.items():
+            indexgroup[index] = name
+        compiled = (flags | state.flags, code, state.groups - 1, dict(state.groupdict),
+                    tuple(indexgroup))  # fmt: skip
+        made = _sre.compile(pattern, *compiled)
+    except Exception:  # noqa: BLE001 - re's internals differ here: no cache
+        return re.compile(pattern, flags)
+    _store(entry, compiled)
+    return made
 
-        final_flags, code, groups, groupindex, indexgroup = entry
-        try:
-            payload = marshal.dumps(
-                (final_flags, array("I", code).tobytes(), groups, groupindex, indexgroup)
-            )
-        except (ValueError, OverflowError):  # nothing marshal or a 32-bit array holds
-            return
-        path, digest = self._entry(folder, pattern, flags)
-        store_whole(path, digest, payload)
+
+def _store(entry: tuple[Path, bytes], compiled: tuple) -> None:
+    from reeb_scad.scad.parse_cache import store_whole
+
+    final_flags, code, groups, groupindex, indexgroup = compiled
+    try:
+        payload = marshal.dumps(
+            (final_flags, array("I", code).tobytes(), groups, groupindex, indexgroup)
+        )
+    except (ValueError, OverflowError):  # nothing marshal or a 32-bit array holds
+        return
+    path, digest = entry
+    store_whole(path, digest, payload)
