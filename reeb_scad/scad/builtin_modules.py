@@ -21,7 +21,7 @@ from reeb_scad import values as v
 from reeb_scad.csg.tree import IDENTITY, Node, translation
 from reeb_scad.scad import ast
 from reeb_scad.scad.builtin_functions import cos_degrees, exact_sqrt, sin_degrees
-from reeb_scad.scad.closures import build_closure, once
+from reeb_scad.scad.closures import build_closure, seen_before
 from reeb_scad.scad.scope import Scope
 
 _FRAGMENTS = ("$fn", "$fa", "$fs")
@@ -105,7 +105,7 @@ def plain_arguments(interpreter, call, scope: Scope, names: tuple[str, ...]) -> 
     plan = plans.get(call)
     if plan is None:
         plan = _plain_binding(interpreter, call, names)
-        if once(interpreter, call):  # kept from the call's second run on, as closures are
+        if seen_before(interpreter, call):  # kept from the call's second run on, as closures are
             plans[call] = plan
     if plan is False:
         return None

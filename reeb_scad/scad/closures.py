@@ -47,7 +47,7 @@ def compiled(evaluator, expr) -> Closure:
     run = table.get(expr)
     if run is None:
         run = build_closure(evaluator, expr)
-        if once(evaluator, expr):
+        if seen_before(evaluator, expr):
             table[expr] = run  # the table holds the node: its identity is not reused
     return run
 
@@ -57,11 +57,16 @@ def build_closure(evaluator, expr) -> Closure:
     build = _BUILDERS.get(type(expr))
     if build is not None:
         return build(evaluator, expr)
+    return _by_method(evaluator, expr)
+
+
+def _by_method(evaluator, expr) -> Closure:
+    """``expr`` run by the evaluator's own method for its kind (not compiled here)."""
     method = evaluator.dispatch[type(expr)]
     return lambda scope: method(expr, scope)
 
 
-def once(evaluator, node) -> bool:
+def seen_before(evaluator, node) -> bool:
     """Has ``node`` been asked for before (by :func:`compiled` or another cache)?"""
     seen = evaluator.seen
     if node in seen:
@@ -125,8 +130,7 @@ def _variable(evaluator, expr: ast.Variable) -> Closure:
 
 def _vector(evaluator, expr: ast.Vector) -> Closure:
     if any(type(item) in COMPREHENSIONS for item in expr.items):
-        method = evaluator.dispatch[ast.Vector]
-        return lambda scope: method(expr, scope)
+        return _by_method(evaluator, expr)
     items = [build_closure(evaluator, item) for item in expr.items]
     if len(items) == 2:
         a, b = items
@@ -220,8 +224,7 @@ def _call(evaluator, expr: ast.FunctionCall) -> Closure:
     """A call by name: a function value in a variable, a user function, a built-in."""
     callee = expr.callee
     if type(callee) is not ast.Variable:
-        method = evaluator.dispatch[ast.FunctionCall]
-        return lambda scope: method(expr, scope)
+        return _by_method(evaluator, expr)
     name = callee.name
     names = [argument.name for argument in expr.arguments]
     values = [build_closure(evaluator, argument.value) for argument in expr.arguments]

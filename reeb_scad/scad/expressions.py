@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator
 from reeb_scad import values as v
 from reeb_scad.errors import ScadRuntimeError, SourcePos
 from reeb_scad.scad import ast
-from reeb_scad.scad.closures import COMPREHENSIONS, build_closure, compiled, once
+from reeb_scad.scad.closures import COMPREHENSIONS, build_closure, compiled, seen_before
 from reeb_scad.scad.scope import Scope
 
 #: OpenSCAD 2021.01 stops a recursion when its stack runs low: measured, at about
@@ -36,7 +36,7 @@ class Expressions:
         self.depth = 0  # nested function calls
         self.module_depth = 0
         self.echo_lines: list[str] = []
-        #: What each syntax node compiles to, made on first use (:mod:`.closures`).
+        #: What syntax nodes compile to, kept from a node's second run on (:mod:`.closures`).
         self.closures: dict = {}
         #: Built-in module calls whose arguments bind plainly, worked out once a call
         #: (:func:`~reeb_scad.scad.builtin_modules.plain_arguments`).
@@ -351,7 +351,7 @@ class Expressions:
         else:
             defaults = tuple((p.name, p.default) for p in parameters if p.name not in given)
             plan = (tuple(steps), defaults)
-        if once(self, arguments):
+        if seen_before(self, arguments):
             self.binding_plans[key] = (parameters, arguments, plan)
         return plan
 
@@ -394,6 +394,7 @@ def _definition(function):
 
 
 _MISSING = object()
+
 
 def unparse(expr) -> str:
     """An expression written back as OpenSCAD writes it in messages: ``(1 == 2)``."""
